@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.25)
+project(isphbs VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "ISPH with SFDI solid boundaries (ISPH_BS) coupled to Bullet rigid bodies")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ISPHBS_SANITIZE "Build with AddressSanitizer + UBSan" OFF)
+option(ISPHBS_BUILD_TESTS "Build the test suite" ON)
+option(ISPHBS_BUILD_BENCHMARKS "Build the benchmarks" ON)
+
+add_compile_options(-Wall -Wextra -Werror)
+if(ISPHBS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# --- dependencies: Debian 12 packages only (README.md lists the apt line) ---
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+find_package(yaml-cpp REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS CXX)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+# SuiteSparse 5.12 ships no CMake config.
+find_library(UMFPACK_LIBRARY umfpack REQUIRED)
+find_path(UMFPACK_INCLUDE_DIR umfpack.h PATH_SUFFIXES suitesparse REQUIRED)
+add_library(isphbs_umfpack INTERFACE)
+target_include_directories(isphbs_umfpack SYSTEM INTERFACE ${UMFPACK_INCLUDE_DIR})
+target_link_libraries(isphbs_umfpack INTERFACE ${UMFPACK_LIBRARY})
+
+add_subdirectory(fluid)
+add_subdirectory(bodies)
+add_subdirectory(coupling)
+
+if(ISPHBS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,203 @@
+#pragma once
+// The case file as typed data: one struct per YAML section of docs/case-format.md.
+// Defaults here are the documented defaults; the schema (case_schema.cpp) is the single
+// place that maps YAML keys onto these fields and checks their ranges.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fluid/vec2.h"
+
+namespace isphbs {
+
+struct TimeConfig {
+  double end = 0.0;              ///< s, required
+  double cfl = 0.2;
+  double dt_max = 1.0e-3;        ///< s
+  double output_interval = 0.05; ///< s between field snapshots
+};
+
+struct SolverConfig {
+  std::string method = "bicgstab";       ///< bicgstab | cg | umfpack
+  std::string preconditioner = "jacobi"; ///< jacobi | ilu
+  double tolerance = 1.0e-8;             ///< relative residual
+  int max_iterations = 1000;
+};
+
+/// Cosine top of a box block: y = max.y + amplitude cos(wavenumber x + phase).
+struct CosineSurface {
+  double amplitude = 0.0;
+  double wavenumber = 0.0;
+  double phase = 0.0;
+};
+
+struct FluidBlock {
+  enum class Shape { box, polygon } shape = Shape::box;
+  Vec2 min = Vec2::Zero(), max = Vec2::Zero();  ///< box
+  std::optional<CosineSurface> surface;         ///< box only
+  std::vector<Vec2> polygon;                    ///< counter-clockwise
+  std::string key_path;                         ///< e.g. fluid.blocks.0, for messages
+};
+
+struct FluidConfig {
+  double density = 1000.0;
+  double viscosity = 1.0e-6;  ///< kinematic, m²/s
+  Vec2 gravity{0.0, -9.81};
+  double dx = 0.0;            ///< required
+  std::optional<double> still_water_level;
+  std::string kernel = "wendland_c2";  ///< wendland_c2 | cubic_spline
+  double h_over_dx = 1.3;
+  double free_surface_threshold = 1.5;
+  double shifting = 2.0;
+  double density_relaxation = 0.0;
+  SolverConfig solver;
+  std::vector<FluidBlock> blocks;
+};
+
+struct WallConfig {
+  std::vector<Vec2> polyline;
+  std::string key_path;
+};
+
+struct BodyShape {
+  enum class Type { box, circle, polygon } type = Type::box;
+  double width = 0.0, height = 0.0;  ///< box
+  double radius = 0.0;               ///< circle
+  std::vector<Vec2> polygon;         ///< body frame, counter-clockwise
+};
+
+/// One prescribed degree of freedom: value(t) = initial + amplitude sin(2π t / period + phase).
+struct SineMotion {
+  double amplitude = 0.0;
+  double period = 1.0;
+  double phase = 0.0;
+};
+
+struct MotionConfig {
+  std::optional<SineMotion> x, y, angle;
+  std::optional<std::string> table;  ///< csv path, resolved against the case file
+};
+
+struct BodyConfig {
+  std::string name;
+  BodyShape shape;
+  std::optional<double> density;  ///< kg/m³
+  std::optional<double> mass;     ///< kg per metre span
+  std::optional<double> inertia;  ///< kg·m²/m about the centre of mass
+  Vec2 position = Vec2::Zero();   ///< centre of mass
+  double angle = 0.0;
+  Vec2 velocity = Vec2::Zero();
+  double angular_velocity = 0.0;
+  std::string model = "rigid";    ///< rigid | prescribed | fixed
+  std::vector<std::string> dofs{"x", "y", "rz"};
+  MotionConfig motion;
+  std::string key_path;
+};
+
+struct MooringConfig {
+  std::string name;
+  std::string type = "spring";  ///< spring | catenary | lumped
+  std::string body;
+  Vec2 fairlead = Vec2::Zero();  ///< body frame
+  Vec2 anchor = Vec2::Zero();    ///< world frame
+  double stiffness = 0.0;
+  double damping = 0.0;
+  double length = 0.0;
+  double mass_per_length = 0.0;
+  double EA = 0.0;
+  int segments = 20;
+  bool seabed = true;
+  bool tension_only = false;
+  double diameter = 0.0;
+  double cdn = 0.0, cdt = 0.0;
+  std::string key_path;
+};
+
+struct JointConfig {
+  std::string type = "hinge";  ///< hinge | lock
+  std::vector<std::string> bodies;
+  Vec2 point = Vec2::Zero();
+  double stiffness = 0.0;
+  double damping = 0.0;
+  std::string key_path;
+};
+
+struct WaveMakerConfig {
+  std::string type;  ///< piston | flap | relaxation
+  double x = 0.0;
+  double height = 0.0, period = 0.0, depth = 0.0;
+  std::string theory = "linear";  ///< linear | stokes2 (relaxation), second_order (paddles)
+  double ramp = 0.0;
+  double hinge_depth = 0.0;
+  double from = 0.0, to = 0.0;
+};
+
+struct AbsorberConfig {
+  std::string type = "relaxation";
+  double from = 0.0, to = 0.0;
+};
+
+struct WavesConfig {
+  std::optional<WaveMakerConfig> maker;
+  std::optional<AbsorberConfig> absorber;
+};
+
+struct CouplingConfig {
+  std::string scheme = "implicit";   ///< explicit | implicit
+  int max_iterations = 20;
+  double tolerance = 1.0e-6;
+  std::string relaxation = "aitken"; ///< constant | aitken | added_mass
+};
+
+struct GaugeConfig {
+  std::string name;
+  double x = 0.0;
+};
+
+struct ProbeConfig {
+  std::string name;
+  Vec2 point = Vec2::Zero();       ///< world frame, or body frame when `body` is set
+  std::optional<std::string> body;
+};
+
+struct OutputConfig {
+  std::vector<std::string> fields{"velocity", "pressure", "free_surface"};
+  double checkpoint_interval = 0.0;
+};
+
+/// Reference data a case declares; the run writes its own error against it into
+/// summary.json (docs/case-format.md, section "reference").
+struct ReferenceConfig {
+  std::string name;
+  std::string quantity;              ///< front | column_height | hydrostatic | gauge.<name> | probe.<name> | period.<gauge>
+  std::optional<std::string> file;   ///< csv, resolved against the case file
+  std::string time_column = "t";
+  std::string value_column = "value";
+  double time_scale = 1.0;           ///< file time × time_scale = seconds
+  double value_scale = 1.0;          ///< file value × value_scale = SI
+  double t_min = 0.0;
+  double t_max = 1.0e300;
+  std::optional<double> value;       ///< scalar reference (period.<gauge>)
+  std::optional<double> tolerance;   ///< relative; summary records pass/fail
+  std::string key_path;
+};
+
+struct CaseConfig {
+  std::string name;
+  std::string description;
+  std::string source_path;  ///< the case file, for resolving relative paths
+  TimeConfig time;
+  FluidConfig fluid;
+  std::vector<WallConfig> walls;
+  std::vector<BodyConfig> bodies;
+  std::vector<MooringConfig> moorings;
+  std::vector<JointConfig> joints;
+  WavesConfig waves;
+  CouplingConfig coupling;
+  std::vector<GaugeConfig> gauges;
+  std::vector<ProbeConfig> probes;
+  OutputConfig output;
+  std::vector<ReferenceConfig> references;
+};
+
+}  // namespace isphbs

@@ -1,0 +1,1 @@
+# regression tests: added with the cases
