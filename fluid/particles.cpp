@@ -11,6 +11,7 @@ std::size_t ParticleSet::add(Kind k, const Vec2& x) {
   kind.push_back(k);
   body.push_back(-1);
   free_surface.push_back(0);
+  pressure_gradient.push_back(Vec2::Zero());
   normal.push_back(Vec2::Zero());
   area.push_back(0.0);
   acceleration.push_back(Vec2::Zero());
@@ -38,6 +39,7 @@ void ParticleSet::reorder(std::span<const std::size_t> order) {
   permute(kind, order);
   permute(body, order);
   permute(free_surface, order);
+  permute(pressure_gradient, order);
   permute(normal, order);
   permute(area, order);
   permute(acceleration, order);

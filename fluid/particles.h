@@ -27,6 +27,7 @@ struct ParticleSet {
   std::vector<Kind> kind;
   std::vector<int> body;            ///< body index, -1 if none
   std::vector<std::uint8_t> free_surface;
+  std::vector<Vec2> pressure_gradient;  ///< ∇P of the last correction (fluid), Pa/m
   // Solid particles only (zero elsewhere):
   std::vector<Vec2> normal;         ///< unit normal pointing into the fluid
   std::vector<double> area;         ///< surface length ΔS of a wall particle (m per m span)

@@ -1,6 +1,7 @@
 #pragma once
 // Two-dimensional vectors and tensors used throughout the fluid module.
 #include <Eigen/Core>
+#include <Eigen/LU>
 
 namespace isphbs {
 

@@ -1,0 +1,38 @@
+#pragma once
+// The physical and numerical settings of the fluid solver, in solver units (SI).
+#include <string>
+
+#include "fluid/kernel.h"
+#include "fluid/vec2.h"
+
+namespace isphbs {
+
+struct PressureSolverSettings {
+  std::string method = "bicgstab";       ///< bicgstab | cg | umfpack
+  std::string preconditioner = "jacobi"; ///< jacobi | ilu | none
+  double tolerance = 1.0e-8;             ///< relative residual ‖b − Ax‖/‖b‖
+  int max_iterations = 1000;
+};
+
+struct FluidParameters {
+  double density = 1000.0;   ///< ρ, kg/m³
+  double viscosity = 0.0;    ///< ν, m²/s
+  Vec2 gravity{0.0, -9.81};
+  double dx = 0.01;          ///< initial spacing; particle volume V = dx²
+  Kernel kernel{Kernel::Type::wendland_c2, 0.013};
+  double free_surface_threshold = 1.5;  ///< ∇·r below this marks the free surface, eq. (14)
+  /// Distance from a free-surface particle to the surface where P = 0, in units of dx,
+  /// eq. (15). A particle stands for a square of side dx, so its outer edge is dx/2 away.
+  double free_surface_offset = 0.5;
+  /// Add the SFDI first-order term that makes the Laplacian exact for linear P, eq. (10).
+  bool laplacian_correction = true;
+  double shifting = 2.0;                ///< A of eq. (6); 0 disables shifting
+  double density_relaxation = 0.0;      ///< α of the mixed PPE source, eq. (3)
+  PressureSolverSettings solver;
+
+  double volume() const { return dx * dx; }
+  double h() const { return kernel.h(); }
+  double eta2() const { return 0.01 * h() * h(); }  ///< η = 0.1h of eq. (9)
+};
+
+}  // namespace isphbs

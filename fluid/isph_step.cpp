@@ -1,0 +1,306 @@
+#include "fluid/isph_step.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "fluid/sph_operators.h"
+
+namespace isphbs {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+/// The search radius exceeds the kernel support by a skin, so that one search at rⁿ
+/// serves the operators at r* and rⁿ⁺¹ (particles move at most C_cfl·h per step).
+constexpr double search_skin = 1.1;
+
+/// Lind et al. (2012) anti-clustering term of the shifting concentration gradient.
+constexpr double shifting_r = 0.2;
+/// Largest shift per step, as a fraction of dx: shifting repairs the distribution, it must
+/// never be what moves the fluid.
+constexpr double max_shift_fraction = 0.2;
+
+/// |∇P| above which its direction gives the free-surface normal, as a fraction of ρ|g|:
+/// below it (free fall, spray) the pressure field carries no direction.
+constexpr double normal_from_pressure_fraction = 0.2;
+
+/// ∇·r below which a particle is checked by the cone test: between the threshold and
+/// this bound sit the water-line particles beside walls (∇·r ≈ 1.5–1.7).
+constexpr double free_surface_candidate = 1.8;
+
+/// Marrone et al. (2010) scan: no fluid particle in the umbrella-shaped region of width h
+/// above particle i along the outward normal n.
+bool fluid_free_cone(std::size_t i, const Vec2& n, std::span<const Vec2> x, std::span<const int> nbrs,
+                     std::span<const Kind> kind, double h) {
+  const Vec2 t = x[i] + h * n;
+  const Vec2 tangent(-n.y(), n.x());
+  for (int j : nbrs) {
+    const auto js = static_cast<std::size_t>(j);
+    if (!is_fluid(kind[js])) continue;
+    const Vec2 d = x[js] - x[i];
+    const bool far = d.squaredNorm() >= 2.0 * h * h;
+    if (far ? (x[js] - t).squaredNorm() < h * h
+            : std::abs(tangent.dot(d)) + std::abs(n.dot(x[js] - t)) < h)
+      return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+IsphStep::IsphStep(FluidParameters params)
+    : params_(std::move(params)), solver_(PressureSolver::create(params_.solver)) {
+  // σ₀ = Σ Vⱼ Wᵢⱼ over a full square lattice (self included): the reference of eq. (3).
+  const double dx = params_.dx, h = params_.h();
+  const int reach = static_cast<int>(std::ceil(2.0 * h / dx)) + 1;
+  for (int a = -reach; a <= reach; ++a)
+    for (int b = -reach; b <= reach; ++b)
+      sigma0_ += params_.volume() * params_.kernel.value(dx * std::hypot(a, b));
+}
+
+void IsphStep::search_neighbours(const ParticleSet& ps) {
+  const auto t0 = Clock::now();
+  grid_.build(ps.position, search_skin * params_.kernel.support());
+  grid_.neighbours(ps.position, neighbours_);
+  times_.neighbours += seconds_since(t0);
+}
+
+void IsphStep::predict(const ParticleSet& ps, double dt) {
+  const std::size_t n = ps.size();
+  x_star_.resize(n);
+  u_star_.resize(n);
+  const Vec2 g = params_.gravity;
+  const bool viscous = params_.viscosity > 0.0;
+  const std::span<const Vec2> x = ps.position;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (is_fluid(ps.kind[i])) {
+      // Eqs. (1)–(2): u* = uⁿ + (g + ν∇²u)Δt, r* = rⁿ + u*Δt.
+      Vec2 a = g;
+      if (viscous)
+        a += viscous_acceleration(i, x, neighbours_.of(i), params_.kernel, params_.volume(),
+                                  params_.eta2(), params_.viscosity,
+                                  [&](std::size_t j) { return ps.velocity[j]; });
+      u_star_[i] = ps.velocity[i] + a * dt;
+      x_star_[i] = x[i] + u_star_[i] * dt;
+    } else {
+      // Eq. (18): the wall's "predicted" velocity is what the fluid at the wall would
+      // have before projection, so that ∇·u* carries no jump a still tank cannot have.
+      const auto w = is_dummy(ps.kind[i]) && ps.wall_of[i] >= 0 ? static_cast<std::size_t>(ps.wall_of[i]) : i;
+      u_star_[i] = ps.velocity[w] + dt * (g - ps.acceleration[w]);
+      x_star_[i] = x[i];
+    }
+  }
+}
+
+void IsphStep::mark_contact(const ParticleSet& ps, std::span<const Vec2> x) {
+  const std::size_t n = ps.size();
+  active_.assign(n, 1);
+  const double reach2 = std::pow(contact_distance_fraction * params_.dx, 2);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!is_wall(ps.kind[i])) continue;
+    bool wet = false;
+    for (int j : neighbours_.of(i)) {
+      const auto js = static_cast<std::size_t>(j);
+      wet = wet || (is_fluid(ps.kind[js]) && (x[js] - x[i]).squaredNorm() < reach2);
+    }
+    active_[i] = wet;
+  }
+  // Dummies follow their wall particle (a separate pass: the wall flags must be final).
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    if (is_dummy(ps.kind[i])) active_[i] = ps.wall_of[i] >= 0 && active_[static_cast<std::size_t>(ps.wall_of[i])];
+}
+
+void IsphStep::mark_free_surface(ParticleSet& ps, std::span<const Vec2> x) {
+  const std::size_t n = ps.size();
+  const auto active = [&](int j) { return active_[static_cast<std::size_t>(j)] != 0; };
+  surface_normal_.assign(n, Vec2::Zero());
+  const double volume = params_.volume();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    ps.free_surface[i] = 0;
+    if (!is_fluid(ps.kind[i])) continue;
+    const auto nbrs = neighbours_.of(i);
+    // Eq. (14): a truncated support has ∇·r well below its full value of 2.
+    const double div_r = position_divergence(i, x, nbrs, params_.kernel, volume, active);
+    if (div_r >= free_surface_candidate) continue;
+    // The outward normal: the surface is an isobar, so −∇P/|∇P| of the last step where
+    // the pressure has a clear gradient (exact in a still tank); else −∇C/|∇C|.
+    const Vec2 gc = concentration_gradient(i, x, nbrs, params_.kernel, volume, active);
+    const Vec2 gp = ps.pressure_gradient[i];
+    const double gp_norm = gp.norm(), gc_norm = gc.norm();
+    Vec2 n_fs = -params_.gravity.normalized();
+    if (gp_norm > normal_from_pressure_fraction * params_.density * params_.gravity.norm() &&
+        gp.dot(gc) > 0.0)
+      n_fs = -gp / gp_norm;
+    else if (gc_norm > 0.0)
+      n_fs = -gc / gc_norm;
+    // Below the threshold: free surface. Between it and the candidate bound — a particle
+    // at the water line beside a wall, whose support the wall fills — free surface when
+    // the cone above it along n holds no fluid (Marrone et al. 2010, eq. 14b).
+    const bool surface = div_r < params_.free_surface_threshold ||
+                         fluid_free_cone(i, n_fs, x, nbrs, ps.kind, params_.h());
+    if (surface) {
+      ps.free_surface[i] = 1;
+      surface_normal_[i] = n_fs;
+    }
+  }
+}
+
+void IsphStep::detect_free_surface(ParticleSet& ps) {
+  search_neighbours(ps);
+  mark_contact(ps, ps.position);
+  mark_free_surface(ps, ps.position);
+}
+
+void IsphStep::compute_sfdi_moments(const ParticleSet& ps, std::span<const Vec2> x) {
+  const std::size_t n = ps.size();
+  moment_.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const Kind ki = ps.kind[i];
+    if (is_dummy(ki)) { moment_[i] = SfdiMoment{}; continue; }
+    moment_[i] = sfdi_moment(x[i], x, neighbours_.of(i), params_.kernel, [&](int j) {
+      const auto js = static_cast<std::size_t>(j);
+      return active_[js] && sfdi_uses(ki, ps.kind[js]);
+    });
+  }
+}
+
+void IsphStep::solve_pressure(ParticleSet& ps, double dt, StepReport& report) {
+  const std::size_t n = ps.size();
+  const std::span<const Vec2> x = x_star_;
+  const double volume = params_.volume();
+  const bool relax = params_.density_relaxation > 0.0;
+  divergence_.assign(n, 0.0);
+  density_ratio_.assign(relax ? n : 0, 1.0);
+  auto t0 = Clock::now();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!is_fluid(ps.kind[i]) || ps.free_surface[i]) continue;
+    const auto nbrs = neighbours_.of(i);
+    const auto active = [&](int j) { return active_[static_cast<std::size_t>(j)] != 0; };
+    const Mat2 L = kernel_gradient_correction(x[i], x, nbrs, params_.kernel, volume, active);
+    divergence_[i] = corrected_divergence(i, x, nbrs, params_.kernel, volume, L, active,
+                                          [&](std::size_t j) { return u_star_[j]; });
+    if (relax) {
+      double sigma = volume * params_.kernel.value(0.0);
+      for (int j : nbrs) sigma += volume * params_.kernel.value((x[i] - x[static_cast<std::size_t>(j)]).norm());
+      density_ratio_[i] = sigma / sigma0_;
+    }
+  }
+  times_.operators += seconds_since(t0);
+
+  t0 = Clock::now();
+  assemble_ppe(PpeInputs{ps, x, divergence_, density_ratio_, surface_normal_, moment_, active_, neighbours_},
+               params_, dt, ppe_);
+  report.dry_walls = ppe_.dry_walls;
+  report.singular_rows = ppe_.singular_rows;
+  times_.ppe_assembly += seconds_since(t0);
+
+  t0 = Clock::now();
+  const std::size_t rows = ppe_.particle_of.size();
+  solution_.resize(static_cast<Eigen::Index>(rows));
+  for (std::size_t r = 0; r < rows; ++r)
+    solution_[static_cast<Eigen::Index>(r)] = ps.pressure[static_cast<std::size_t>(ppe_.particle_of[r])];
+  report.solve = solver_->solve(ppe_.matrix, ppe_.rhs, solution_);
+  times_.ppe_solve += seconds_since(t0);
+
+  for (std::size_t r = 0; r < rows; ++r)
+    ps.pressure[static_cast<std::size_t>(ppe_.particle_of[r])] = solution_[static_cast<Eigen::Index>(r)];
+  // Eq. (17): dummies follow their wall particle.
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!is_dummy(ps.kind[i])) continue;
+    const int w = ps.wall_of[i];
+    if (w < 0) { ps.pressure[i] = 0.0; continue; }
+    const auto ws = static_cast<std::size_t>(w);
+    ps.pressure[i] = ps.pressure[ws] + dummy_pressure_offset(params_, x[i], x[ws], ps.acceleration[ws]);
+  }
+}
+
+void IsphStep::correct(ParticleSet& ps, double dt, StepReport& report) {
+  const std::size_t n = ps.size();
+  const std::span<const Vec2> x = x_star_;
+  double max_speed = 0.0, max_accel = 0.0;
+  bool finite = true;
+#pragma omp parallel for schedule(static) reduction(max : max_speed, max_accel) reduction(&& : finite)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!is_fluid(ps.kind[i])) continue;
+    // Eq. (4): uⁿ⁺¹ = u* − (Δt/ρ)∇Pⁿ⁺¹ with the SFDI gradient (12) at r*.
+    const Vec2 grad_p = sfdi_gradient(x[i], ps.pressure[i], moment_[i], x, neighbours_.of(i),
+                                      params_.kernel, [&](int j) { return active_[static_cast<std::size_t>(j)] != 0; },
+                                      [&](int j) { return ps.pressure[static_cast<std::size_t>(j)]; });
+    const Vec2 u_new = u_star_[i] - (dt / params_.density) * grad_p;
+    ps.pressure_gradient[i] = grad_p;
+    // Eq. (5): rⁿ⁺¹ = rⁿ + ½(uⁿ + uⁿ⁺¹)Δt.
+    const Vec2 x_new = ps.position[i] + 0.5 * (ps.velocity[i] + u_new) * dt;
+    max_accel = std::max(max_accel, (u_new - ps.velocity[i]).norm() / dt);
+    max_speed = std::max(max_speed, u_new.norm());
+    finite = finite && u_new.allFinite() && x_new.allFinite() && std::isfinite(ps.pressure[i]);
+    ps.velocity[i] = u_new;
+    ps.position[i] = x_new;
+  }
+  report.max_speed = max_speed;
+  report.max_acceleration = max_accel;
+  report.finite = finite;
+}
+
+void IsphStep::shift(ParticleSet& ps, double dt) {
+  if (params_.shifting <= 0.0) return;
+  const std::size_t n = ps.size();
+  const std::span<const Vec2> x = ps.position;
+  const double volume = params_.volume(), h = params_.h();
+  const double w_dx = params_.kernel.value(params_.dx);
+  const double max_shift = max_shift_fraction * params_.dx;
+  grad_c_.assign(n, Vec2::Zero());
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!is_fluid(ps.kind[i])) continue;
+    // Eq. (6) (Lind et al. 2012): δr = −D ∇C, D = A h |u| Δt, with the anti-clustering
+    // factor 1 + R (W/W(dx))⁴; normal part removed at the free surface.
+    Vec2 gc = Vec2::Zero();
+    for (int j : neighbours_.of(i)) {
+      const Vec2 rij = x[i] - x[static_cast<std::size_t>(j)];
+      const double w = params_.kernel.value(rij.norm()) / w_dx;
+      gc += volume * (1.0 + shifting_r * w * w * w * w) * kernel_gradient(rij, params_.kernel);
+    }
+    Vec2 dr = -params_.shifting * h * ps.velocity[i].norm() * dt * gc;
+    if (ps.free_surface[i]) {
+      const Vec2 nf = surface_normal_[i];
+      dr -= dr.dot(nf) * nf;
+    }
+    const double len = dr.norm();
+    if (len > max_shift) dr *= max_shift / len;
+    grad_c_[i] = dr;
+  }
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    if (is_fluid(ps.kind[i])) ps.position[i] += grad_c_[i];
+}
+
+StepReport IsphStep::advance(ParticleSet& ps, double dt) {
+  StepReport report;
+  search_neighbours(ps);
+  auto t0 = Clock::now();
+  predict(ps, dt);
+  mark_contact(ps, x_star_);
+  mark_free_surface(ps, x_star_);
+  compute_sfdi_moments(ps, x_star_);
+  times_.operators += seconds_since(t0);
+  solve_pressure(ps, dt, report);
+  t0 = Clock::now();
+  correct(ps, dt, report);
+  shift(ps, dt);
+  for (std::size_t i = 0; i < ps.size(); ++i) report.free_surface += ps.free_surface[i];
+  times_.rest += seconds_since(t0);
+  return report;
+}
+
+}  // namespace isphbs

@@ -1,0 +1,64 @@
+#pragma once
+// Cell-linked-list neighbour search (counting sort into square cells of the search
+// radius), producing compressed neighbour lists. The same cell order is offered to
+// ParticleSet::reorder so that particles close in space sit close in memory.
+#include <span>
+#include <vector>
+
+#include "fluid/vec2.h"
+
+namespace isphbs {
+
+/// Neighbours of every particle, compressed-row: neighbours of i are
+/// index[offset[i] .. offset[i+1]), sorted by index, i itself excluded.
+struct NeighbourList {
+  std::vector<int> offset;
+  std::vector<int> index;
+  std::span<const int> of(std::size_t i) const {
+    return {index.data() + offset[i], static_cast<std::size_t>(offset[i + 1] - offset[i])};
+  }
+};
+
+class CellGrid {
+ public:
+  /// Bins `positions` into cells of side `radius`.
+  void build(std::span<const Vec2> positions, double radius);
+  /// Particle indices in cell-major order (for reordering memory).
+  std::span<const std::size_t> cell_order() const { return sorted_; }
+  /// All pairs closer than the radius (strictly), as neighbour lists.
+  void neighbours(std::span<const Vec2> positions, NeighbourList& out) const;
+  /// Calls f(j) for every particle j within the radius of an arbitrary point.
+  template <class F>
+  void for_each_near(const Vec2& x, std::span<const Vec2> positions, F&& f) const;
+
+  double radius() const { return radius_; }
+
+ private:
+  int cell_x(double x) const;
+  int cell_y(double y) const;
+
+  double radius_ = 0.0;
+  Vec2 origin_ = Vec2::Zero();
+  int nx_ = 0, ny_ = 0;
+  std::vector<int> cell_start_;       ///< size nx*ny + 1
+  std::vector<std::size_t> sorted_;   ///< particle indices grouped by cell
+};
+
+template <class F>
+void CellGrid::for_each_near(const Vec2& x, std::span<const Vec2> positions, F&& f) const {
+  const int cx = cell_x(x.x()), cy = cell_y(x.y());
+  const double r2 = radius_ * radius_;
+  for (int iy = std::max(cy - 1, 0); iy <= std::min(cy + 1, ny_ - 1); ++iy)
+    for (int ix = std::max(cx - 1, 0); ix <= std::min(cx + 1, nx_ - 1); ++ix) {
+      const int c = iy * nx_ + ix;
+      for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+        const std::size_t j = sorted_[static_cast<std::size_t>(k)];
+        if ((positions[j] - x).squaredNorm() < r2) f(j);
+      }
+    }
+}
+
+/// Brute-force O(N²) reference, for tests.
+NeighbourList brute_force_neighbours(std::span<const Vec2> positions, double radius);
+
+}  // namespace isphbs

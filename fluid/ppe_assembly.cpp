@@ -1,0 +1,198 @@
+#include "fluid/ppe_assembly.h"
+
+#include <algorithm>
+
+#include "fluid/sph_operators.h"
+
+namespace isphbs {
+namespace {
+
+struct Entry {
+  int column;
+  double value;
+};
+
+/// Collects one row: coefficients by particle, dummies folded into their wall column.
+class RowBuilder {
+ public:
+  RowBuilder(const PpeInputs& in, const FluidParameters& p, const std::vector<int>& unknown_of)
+      : in_(in), p_(p), unknown_of_(unknown_of) {}
+
+  void reset() { entries_.clear(); rhs_ = 0.0; }
+  /// Adds c·P_j to the row's left-hand side.
+  void add(std::size_t j, double c) {
+    if (c == 0.0) return;  // pairs in the search skin but outside the kernel support
+    const ParticleSet& ps = in_.particles;
+    if (is_dummy(ps.kind[j])) {
+      const int w = ps.wall_of[j];
+      if (w < 0) return;  // an orphan dummy has P = 0
+      const auto ws = static_cast<std::size_t>(w);
+      rhs_ -= c * dummy_pressure_offset(p_, in_.position[j], in_.position[ws], ps.acceleration[ws]);
+      entries_.push_back({unknown_of_[ws], c});
+    } else {
+      entries_.push_back({unknown_of_[j], c});
+    }
+  }
+  void add_rhs(double v) { rhs_ += v; }
+  /// Sorts and merges by column, flips the sign if asked (positive diagonals), writes out.
+  int finish(double sign, Entry* out, double& rhs) {
+    std::sort(entries_.begin(), entries_.end(),
+              [](const Entry& a, const Entry& b) { return a.column < b.column; });
+    int n = 0;
+    for (const Entry& e : entries_) {
+      if (n > 0 && out[n - 1].column == e.column) out[n - 1].value += sign * e.value;
+      else out[n++] = {e.column, sign * e.value};
+    }
+    rhs = sign * rhs_;
+    return n;
+  }
+
+ private:
+  const PpeInputs& in_;
+  const FluidParameters& p_;
+  const std::vector<int>& unknown_of_;
+  std::vector<Entry> entries_;
+  double rhs_ = 0.0;
+};
+
+}  // namespace
+
+void assemble_ppe(const PpeInputs& in, const FluidParameters& p, double dt, PpeSystem& out) {
+  const ParticleSet& ps = in.particles;
+  const std::size_t n = ps.size();
+  const auto x = in.position;
+  const Kernel& kernel = p.kernel;
+  const double volume = p.volume(), eta2 = p.eta2(), support = kernel.support();
+  const double delta = p.free_surface_offset * p.dx;
+
+  out.unknown_of.assign(n, -1);
+  out.particle_of.clear();
+  for (std::size_t i = 0; i < n; ++i)
+    if (!is_dummy(ps.kind[i])) {
+      out.unknown_of[i] = static_cast<int>(out.particle_of.size());
+      out.particle_of.push_back(static_cast<int>(i));
+    }
+  const std::size_t rows = out.particle_of.size();
+
+  // Upper bound per row: Laplacian neighbours + SFDI neighbours + the diagonal.
+  std::vector<int> bound(rows + 1, 0);
+  for (std::size_t r = 0; r < rows; ++r)
+    bound[r + 1] = bound[r] + 2 * static_cast<int>(in.neighbours.of(static_cast<std::size_t>(out.particle_of[r])).size()) + 1;
+  std::vector<Entry> scratch(static_cast<std::size_t>(bound[rows]));
+  std::vector<int> row_size(rows, 0);
+  out.rhs.resize(static_cast<Eigen::Index>(rows));
+  int dry = 0, singular = 0;
+
+#pragma omp parallel reduction(+ : dry, singular)
+  {
+    RowBuilder row(in, p, out.unknown_of);
+#pragma omp for schedule(static)
+    for (std::size_t r = 0; r < rows; ++r) {
+      const auto i = static_cast<std::size_t>(out.particle_of[r]);
+      const auto nbrs = in.neighbours.of(i);
+      const Kind ki = ps.kind[i];
+      const SfdiMoment& m = in.moment[i];
+      row.reset();
+      double sign = 1.0;
+      const auto active = [&](std::size_t j) { return in.active[j] != 0; };
+      if (is_fluid(ki) && ps.free_surface[i]) {
+        // Eq. (15): P(xᵢ + δn) ≈ Pᵢ + δ n·∇Pᵢ = 0, with ∇P from SFDI; plain P = 0 when the
+        // stencil is singular (an isolated droplet).
+        double diag = 1.0;
+        if (!m.singular && delta > 0.0) {
+          const Vec2 n_fs = in.surface_normal[i];
+          for (int j : nbrs) {
+            const auto js = static_cast<std::size_t>(j);
+            if (!active(js)) continue;
+            const double c = delta * n_fs.dot(sfdi_weight(m.inverse, x[js] - x[i], kernel));
+            row.add(js, c);
+            diag -= c;
+          }
+        } else if (m.singular) {
+          ++singular;
+        }
+        row.add(i, diag);
+      } else if (is_fluid(ki)) {
+        // Eq. (10): Σⱼ aᵢⱼ (Pᵢ − Pⱼ + rⱼᵢ·∇Pᵢ) — the Shao–Lo Laplacian made exact for
+        // linear P on truncated supports by its SFDI first-order term.
+        double diag = 0.0;
+        Vec2 s = Vec2::Zero();
+        for (int j : nbrs) {
+          const auto js = static_cast<std::size_t>(j);
+          const Vec2 rij = x[i] - x[js];
+          if (!active(js) || rij.squaredNorm() >= support * support) continue;
+          const double a = laplacian_weight(rij, kernel, volume, eta2);
+          diag += a;
+          row.add(js, -a);
+          s -= a * rij;
+        }
+        if (!p.laplacian_correction) {
+        } else if (!m.singular) {
+          for (int j : nbrs) {
+            const auto js = static_cast<std::size_t>(j);
+            if (!active(js)) continue;
+            const double c = s.dot(sfdi_weight(m.inverse, x[js] - x[i], kernel));
+            row.add(js, c);
+            diag -= c;
+          }
+        } else {
+          ++singular;
+        }
+        row.add(i, diag);
+        double source = p.density * in.divergence[i] / dt;
+        if (!in.density_ratio.empty())
+          source += p.density * p.density_relaxation * (1.0 - in.density_ratio[i]) / (dt * dt);
+        row.add_rhs(source);
+        sign = -1.0;  // the Laplacian's diagonal is negative
+      } else {
+        // Wall particle, eq. (16): Σₖ cₖ (Pₖ − Pᵢ) = ρ n·(g − a_w), cₖ = n·M⁻¹ wₖ Δxₖ/rₖ².
+        const bool wet = active(i);
+        if (!wet || m.singular) {
+          dry += !wet;
+          singular += wet;
+          row.add(i, 1.0);  // a dry wall carries the atmospheric pressure, P = 0
+        } else {
+          const Vec2 nw = ps.normal[i];
+          double diag = 0.0;
+          for (int j : nbrs) {
+            const auto js = static_cast<std::size_t>(j);
+            if (!active(js) || !sfdi_uses(ki, ps.kind[js])) continue;
+            const double c = nw.dot(sfdi_weight(m.inverse, x[js] - x[i], kernel));
+            row.add(js, c);
+            diag -= c;
+          }
+          row.add(i, diag);
+          row.add_rhs(p.density * nw.dot(p.gravity - ps.acceleration[i]));
+          sign = -1.0;  // fluid lies along +n, so the diagonal is negative
+        }
+      }
+      double rhs = 0.0;
+      row_size[r] = row.finish(sign, scratch.data() + bound[r], rhs);
+      out.rhs[static_cast<Eigen::Index>(r)] = rhs;
+    }
+  }
+  out.dry_walls = dry;
+  out.singular_rows = singular;
+
+  // Compact the rows into Eigen's compressed row storage.
+  SparseMatrixR& a = out.matrix;
+  a.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(rows));
+  std::size_t nnz = 0;
+  for (int s : row_size) nnz += static_cast<std::size_t>(s);
+  a.resizeNonZeros(static_cast<Eigen::Index>(nnz));
+  int* outer = a.outerIndexPtr();
+  int* inner = a.innerIndexPtr();
+  double* value = a.valuePtr();
+  outer[0] = 0;
+  for (std::size_t r = 0; r < rows; ++r) outer[r + 1] = outer[r] + row_size[r];
+#pragma omp parallel for schedule(static)
+  for (std::size_t r = 0; r < rows; ++r) {
+    const Entry* e = scratch.data() + bound[r];
+    for (int k = 0; k < row_size[r]; ++k) {
+      inner[outer[r] + k] = e[k].column;
+      value[outer[r] + k] = e[k].value;
+    }
+  }
+}
+
+}  // namespace isphbs

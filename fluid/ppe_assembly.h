@@ -1,0 +1,59 @@
+#pragma once
+// Assembly of the pressure Poisson equation, docs/method.md §3–§4:
+//   fluid rows         — corrected Shao–Lo Laplacian = ρ ∇·u*/Δt (+ density relaxation), eqs. (3), (10)
+//   free-surface rows  — P = 0 a distance δ outside the particle, eq. (15)
+//   wall rows          — SFDI Neumann condition n·∇P = ρ n·(g − a_w), eq. (16)
+// Dummy particles are not unknowns: their pressure is the affine extrapolation (17) of
+// their wall particle's, so their coefficients land in the wall particle's column.
+#include <span>
+#include <vector>
+
+#include "fluid/fluid_parameters.h"
+#include "fluid/neighbour_search.h"
+#include "fluid/particles.h"
+#include "fluid/pressure_solver.h"
+#include "fluid/sfdi.h"
+
+namespace isphbs {
+
+/// What the assembly reads, at the predicted positions r*.
+struct PpeInputs {
+  const ParticleSet& particles;              ///< kind, wall_of, normal, acceleration, free_surface
+  std::span<const Vec2> position;            ///< r*
+  std::span<const double> divergence;        ///< ∇·u* (fluid particles)
+  std::span<const double> density_ratio;     ///< σ/σ₀ (fluid; empty when α = 0)
+  std::span<const Vec2> surface_normal;      ///< unit outward normal (free-surface particles)
+  std::span<const SfdiMoment> moment;        ///< SFDI M⁻¹ per particle
+  std::span<const std::uint8_t> active;      ///< solids in contact with fluid, eq. (19)
+  const NeighbourList& neighbours;
+};
+
+struct PpeSystem {
+  SparseMatrixR matrix;
+  Eigen::VectorXd rhs;
+  std::vector<int> unknown_of;   ///< particle → row, −1 for dummies
+  std::vector<int> particle_of;  ///< row → particle
+  int dry_walls = 0;             ///< wall particles out of contact with the fluid (P = 0)
+  int singular_rows = 0;         ///< SFDI fallbacks (guarded M, method.md §2)
+};
+
+/// Whether particle j takes part in the SFDI stencil of particle i (method.md §4):
+/// a fluid particle uses every neighbour, a wall particle only fluid and wall particles,
+/// so that its Neumann row is not closed by its own extrapolated dummies.
+inline bool sfdi_uses(Kind ki, Kind kj) { return is_fluid(ki) || !is_dummy(kj); }
+
+/// A solid particle is active — takes part in the fluid's operators and carries a Neumann
+/// row — when fluid stands within this many dx of it (eq. 19). Walls above the water
+/// line are thus at atmospheric pressure and stay out of the fluid's stencils, while the
+/// floor under a thin film (fluid dx/2 away) keeps holding it up.
+inline constexpr double contact_distance_fraction = 1.0;
+
+/// Pressure of dummy particle d from its wall particle w, eq. (17).
+inline double dummy_pressure_offset(const FluidParameters& p, const Vec2& xd, const Vec2& xw,
+                                    const Vec2& aw) {
+  return p.density * (p.gravity - aw).dot(xd - xw);
+}
+
+void assemble_ppe(const PpeInputs& in, const FluidParameters& params, double dt, PpeSystem& out);
+
+}  // namespace isphbs

@@ -1,0 +1,96 @@
+#pragma once
+// SPH particle operators of docs/method.md §2, each at one particle i over its
+// neighbour list. Vⱼ = dx² for every particle (uniform initial lattice).
+#include <cmath>
+#include <span>
+
+#include "fluid/kernel.h"
+#include "fluid/vec2.h"
+
+namespace isphbs {
+
+/// ∇ᵢWᵢⱼ for the offset rᵢⱼ = xᵢ − xⱼ.
+inline Vec2 kernel_gradient(const Vec2& rij, const Kernel& kernel) {
+  const double r = rij.norm();
+  if (r <= 0.0) return Vec2::Zero();
+  return (kernel.derivative(r) / r) * rij;
+}
+
+/// Bonet & Lok (1999) correction Lᵢ = [Σⱼ Vⱼ ∇ᵢWᵢⱼ ⊗ rⱼᵢ]⁻¹ of eq. (8), so that
+/// Σⱼ Vⱼ (fⱼ − fᵢ) Lᵢ∇ᵢWᵢⱼ is exact for linear f. Identity when (nearly) singular.
+template <class Use>
+Mat2 kernel_gradient_correction(const Vec2& xi, std::span<const Vec2> x, std::span<const int> nbrs,
+                                const Kernel& kernel, double volume, Use&& use) {
+  Mat2 b = Mat2::Zero();
+  for (int j : nbrs) {
+    if (!use(j)) continue;
+    const Vec2 rij = xi - x[static_cast<std::size_t>(j)];
+    b.noalias() -= volume * kernel_gradient(rij, kernel) * rij.transpose();
+  }
+  const double det = b.determinant();
+  if (!(std::abs(det) > 1.0e-6 * b.squaredNorm())) return Mat2::Identity();
+  return b.inverse();
+}
+
+/// Corrected divergence ∇·uᵢ = Σⱼ Vⱼ (uⱼ − uᵢ)·Lᵢ∇ᵢWᵢⱼ, eq. (8).
+template <class Use, class Velocity>
+double corrected_divergence(std::size_t i, std::span<const Vec2> x, std::span<const int> nbrs,
+                            const Kernel& kernel, double volume, const Mat2& L, Use&& use,
+                            Velocity&& u) {
+  double div = 0.0;
+  const Vec2 ui = u(i);
+  for (int j : nbrs) {
+    if (!use(j)) continue;
+    const Vec2 g = L * kernel_gradient(x[i] - x[static_cast<std::size_t>(j)], kernel);
+    div += volume * (u(static_cast<std::size_t>(j)) - ui).dot(g);
+  }
+  return div;
+}
+
+/// Position divergence ∇·rᵢ = −Σⱼ Vⱼ rᵢⱼ·∇ᵢWᵢⱼ (≈ 2 in a full 2D support), eq. (14).
+template <class Use>
+double position_divergence(std::size_t i, std::span<const Vec2> x, std::span<const int> nbrs,
+                           const Kernel& kernel, double volume, Use&& use) {
+  double div = 0.0;
+  for (int j : nbrs) {
+    if (!use(j)) continue;
+    const Vec2 rij = x[i] - x[static_cast<std::size_t>(j)];
+    div -= volume * rij.dot(kernel_gradient(rij, kernel));
+  }
+  return div;
+}
+
+/// Gradient of the particle concentration ∇Cᵢ = Σⱼ Vⱼ ∇ᵢWᵢⱼ; it points away from
+/// empty space, so −∇C/|∇C| is the free-surface normal.
+template <class Use>
+Vec2 concentration_gradient(std::size_t i, std::span<const Vec2> x, std::span<const int> nbrs,
+                            const Kernel& kernel, double volume, Use&& use) {
+  Vec2 g = Vec2::Zero();
+  for (int j : nbrs)
+    if (use(j)) g += volume * kernel_gradient(x[i] - x[static_cast<std::size_t>(j)], kernel);
+  return g;
+}
+
+/// Shao & Lo (2003) Laplacian weight aᵢⱼ = 2Vⱼ rᵢⱼ·∇ᵢWᵢⱼ/(|rᵢⱼ|² + η²) of eq. (9),
+/// so that ∇²Pᵢ ≈ Σⱼ aᵢⱼ (Pᵢ − Pⱼ); aᵢⱼ ≤ 0.
+inline double laplacian_weight(const Vec2& rij, const Kernel& kernel, double volume, double eta2) {
+  const double r2 = rij.squaredNorm();
+  const double r = std::sqrt(r2);
+  return 2.0 * volume * r * kernel.derivative(r) / (r2 + eta2);
+}
+
+/// Morris et al. (1997) viscous acceleration ν∇²uᵢ = Σⱼ aᵢⱼ (uᵢ − uⱼ) ν, eq. (13).
+template <class Velocity>
+Vec2 viscous_acceleration(std::size_t i, std::span<const Vec2> x, std::span<const int> nbrs,
+                          const Kernel& kernel, double volume, double eta2, double nu,
+                          Velocity&& u) {
+  Vec2 a = Vec2::Zero();
+  const Vec2 ui = u(i);
+  for (int j : nbrs) {
+    const auto js = static_cast<std::size_t>(j);
+    a += laplacian_weight(x[i] - x[js], kernel, volume, eta2) * (ui - u(js));
+  }
+  return nu * a;
+}
+
+}  // namespace isphbs

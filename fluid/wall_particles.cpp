@@ -1,0 +1,124 @@
+#include "fluid/wall_particles.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <unordered_map>
+
+#include "fluid/polyline.h"
+
+namespace isphbs {
+namespace {
+
+/// A hash grid over the particles of one wall, to drop duplicate dummies at corners and
+/// to find each dummy's nearest wall particle.
+class PointHash {
+ public:
+  explicit PointHash(double cell) : cell_(cell) {}
+  void insert(const Vec2& x, std::size_t id) { cells_[key(cell_of(x.x()), cell_of(x.y()))].push_back(id); }
+  template <class F>
+  void for_each_near(const Vec2& x, int reach, F&& f) const {
+    const long long cx = cell_of(x.x()), cy = cell_of(x.y());
+    for (long long a = cx - reach; a <= cx + reach; ++a)
+      for (long long b = cy - reach; b <= cy + reach; ++b) {
+        const auto it = cells_.find(key(a, b));
+        if (it == cells_.end()) continue;
+        for (std::size_t id : it->second) f(id);
+      }
+  }
+
+ private:
+  long long cell_of(double v) const { return static_cast<long long>(std::floor(v / cell_)); }
+  static long long key(long long a, long long b) { return a * 73856093LL ^ b * 19349663LL; }
+  double cell_;
+  std::unordered_map<long long, std::vector<std::size_t>> cells_;
+};
+
+}  // namespace
+
+int dummy_layers_for(double support, double dx) {
+  return std::max(2, static_cast<int>(std::ceil(support / dx - 0.5 - 1e-9)));
+}
+
+std::size_t add_wall_particles(ParticleSet& ps, const WallSpec& wall, double dx, int layers) {
+  const auto v = wall.vertices;
+  const std::size_t nv = v.size();
+  if (nv < 2 || (wall.closed && nv < 3)) throw std::invalid_argument("a wall needs at least two vertices");
+  const std::size_t segments = wall.closed ? nv : nv - 1;
+  const std::size_t first = ps.size();
+
+  // Segment normals and particle spacing (each segment split into a whole number of gaps).
+  std::vector<Vec2> seg_normal(segments);
+  std::vector<int> gaps(segments);
+  std::vector<double> spacing(segments);
+  for (std::size_t s = 0; s < segments; ++s) {
+    const Vec2 a = v[s], b = v[(s + 1) % nv];
+    const double len = (b - a).norm();
+    if (!(len > 0.0)) throw std::invalid_argument("a wall has a zero-length segment");
+    seg_normal[s] = left_normal(a, b);
+    gaps[s] = std::max(1, static_cast<int>(std::lround(len / dx)));
+    spacing[s] = len / gaps[s];
+  }
+
+  // Wall particles: vertices get the bisector normal and half of each adjacent length.
+  PointHash hash(dx);
+  auto add_wall = [&](const Vec2& x, const Vec2& n, double area) {
+    const std::size_t id = ps.add(wall.wall_kind, x);
+    ps.normal[id] = n;
+    ps.area[id] = area;
+    ps.body[id] = wall.body;
+    hash.insert(x, id);
+  };
+  for (std::size_t s = 0; s < segments; ++s) {
+    const Vec2 a = v[s], b = v[(s + 1) % nv];
+    const bool has_prev = wall.closed || s > 0;
+    Vec2 n0 = seg_normal[s];
+    double area0 = 0.5 * spacing[s];
+    if (has_prev) {
+      const std::size_t prev = (s + segments - 1) % segments;
+      const Vec2 bis = seg_normal[prev] + seg_normal[s];
+      if (bis.norm() < 1e-9) throw std::invalid_argument("a wall folds back on itself");
+      n0 = bis.normalized();
+      area0 += 0.5 * spacing[prev];
+    }
+    add_wall(a, n0, area0);
+    for (int k = 1; k < gaps[s]; ++k) add_wall(a + (b - a) * (double(k) / gaps[s]), seg_normal[s], spacing[s]);
+    if (!wall.closed && s + 1 == segments) add_wall(b, seg_normal[s], 0.5 * spacing[s]);
+  }
+  const std::size_t walls_end = ps.size();
+
+  // Dummy layers: each segment's layers, extended past shared vertices so that concave
+  // corners fill; candidates on the fluid side (convex corners) or already taken are dropped.
+  const double min_gap2 = 0.25 * dx * dx;
+  for (std::size_t s = 0; s < segments; ++s) {
+    const Vec2 a = v[s], b = v[(s + 1) % nv];
+    const Vec2 t = (b - a) / (b - a).norm();
+    const int ext_lo = (wall.closed || s > 0) ? layers : 0;
+    const int ext_hi = (wall.closed || s + 1 < segments) ? layers : 0;
+    for (int layer = 1; layer <= layers; ++layer)
+      for (int k = -ext_lo; k <= gaps[s] + ext_hi; ++k) {
+        const Vec2 c = a + (k * spacing[s]) * t - (layer * dx) * seg_normal[s];
+        const double sd = signed_distance(c, v, wall.closed);
+        if (sd > -0.5 * dx || sd < -(layers + 0.5) * dx) continue;
+        bool taken = false;
+        hash.for_each_near(c, 1, [&](std::size_t id) { taken = taken || (ps.position[id] - c).squaredNorm() < min_gap2; });
+        if (taken) continue;
+        const std::size_t id = ps.add(wall.dummy_kind, c);
+        ps.body[id] = wall.body;
+        hash.insert(c, id);
+      }
+  }
+
+  // Each dummy extrapolates from its nearest wall particle (eq. 17).
+  for (std::size_t d = walls_end; d < ps.size(); ++d) {
+    double best = std::numeric_limits<double>::infinity();
+    int reach = layers + 1;
+    hash.for_each_near(ps.position[d], reach, [&](std::size_t id) {
+      if (id >= walls_end || id < first) return;
+      const double d2 = (ps.position[id] - ps.position[d]).squaredNorm();
+      if (d2 < best) { best = d2; ps.wall_of[d] = static_cast<int>(id); }
+    });
+  }
+  return ps.size() - first;
+}
+
+}  // namespace isphbs

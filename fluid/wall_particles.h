@@ -1,0 +1,26 @@
+#pragma once
+// Solid boundaries as particles (docs/method.md §4): wall particles on the surface with
+// normals and surface lengths, and dummy layers behind them that complete the kernel
+// support of nearby fluid. Works for any polyline: straight runs, slopes, steps, and
+// convex and concave corners alike.
+#include <span>
+
+#include "fluid/particles.h"
+
+namespace isphbs {
+
+struct WallSpec {
+  std::span<const Vec2> vertices;  ///< fluid to the left of the direction of travel
+  bool closed = false;             ///< closed loop (a body outline, traversed clockwise)
+  Kind wall_kind = Kind::wall;
+  Kind dummy_kind = Kind::dummy;
+  int body = -1;
+};
+
+/// Number of dummy layers so that a fluid particle dx/2 off the wall has a full support.
+int dummy_layers_for(double support, double dx);
+
+/// Appends the wall and dummy particles of one polyline; returns the number added.
+std::size_t add_wall_particles(ParticleSet& particles, const WallSpec& wall, double dx, int layers);
+
+}  // namespace isphbs
