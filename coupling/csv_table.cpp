@@ -83,7 +83,10 @@ std::optional<double> parse_number(std::string_view cell) {
 
 std::string joined(const std::vector<std::string>& names) {
   std::string out;
-  for (const std::string& name : names) out += (out.empty() ? "" : ",") + quoted_if_needed(name);
+  for (const std::string& name : names) {
+    if (!out.empty()) out += ',';
+    out += quoted_if_needed(name);
+  }
   return out;
 }
 

@@ -31,7 +31,8 @@ void permute(std::vector<T>& field, std::span<const std::size_t> order) {
 }  // namespace
 
 void ParticleSet::reorder(std::span<const std::size_t> order) {
-  std::vector<int> new_index(order.size());
+  // Old index → new index; −1 for particles the order leaves out (removed particles).
+  std::vector<int> new_index(position.size(), -1);
   for (std::size_t i = 0; i < order.size(); ++i) new_index[order[i]] = static_cast<int>(i);
   permute(position, order);
   permute(velocity, order);

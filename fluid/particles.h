@@ -42,7 +42,8 @@ struct ParticleSet {
   std::size_t add(Kind k, const Vec2& x);
 
   /// Reorders every field by `order` (new index i holds old index order[i]) and remaps
-  /// the index-valued field wall_of, so that all arrays move together.
+  /// the index-valued field wall_of, so that all arrays move together. An order that
+  /// leaves particles out removes them (a dummy whose wall is removed gets wall_of = −1).
   void reorder(std::span<const std::size_t> order);
 
   std::size_t count(Kind k) const;

@@ -1,0 +1,60 @@
+#include "coupling/case_reader.h"
+
+#include <fstream>
+#include <sstream>
+
+#include "coupling/case_checks.h"
+#include "coupling/case_overrides.h"
+#include "coupling/case_schema.h"
+#include "coupling/case_validation.h"
+
+namespace isphbs {
+namespace {
+
+namespace fs = std::filesystem;
+
+LoadedCase load(std::string_view yaml, const std::string& label, const std::string& source_path,
+                const fs::path& directory, const std::vector<std::string>& overrides) {
+  CaseDocument document{label, parse_yaml(yaml, label)};
+  apply_overrides(document, case_schema(), overrides);
+  validate_and_complete(document, case_schema());
+  CaseConfig config = bind_case(document.root);
+  config.source_path = source_path;
+  check_case(config, document);
+  resolve_case_files(config, document, directory);
+  return LoadedCase{std::move(config), emit_yaml(document.root), label, index_marks(document.root)};
+}
+
+}  // namespace
+
+YamlMark LoadedCase::mark_of(std::string_view key_path) const {
+  const auto found = marks.find(key_path);
+  return found == marks.end() ? YamlMark{} : found->second;
+}
+
+CaseError LoadedCase::error_at(std::string_view key_path, std::string message) const {
+  return CaseError(file, std::string(key_path), mark_of(key_path), std::move(message));
+}
+
+LoadedCase load_case(const fs::path& file, const std::vector<std::string>& overrides) {
+  const std::string label = file.string();
+  std::error_code ec;
+  if (!fs::exists(file, ec)) throw CaseError(label, "", YamlMark{}, "case file does not exist");
+  if (fs::is_directory(file, ec))
+    throw CaseError(label, "", YamlMark{}, "is a directory, not a case file");
+  std::ifstream in(file);
+  std::ostringstream text;
+  if (!in || !(text << in.rdbuf()))
+    throw CaseError(label, "", YamlMark{}, "case file cannot be read");
+  const fs::path absolute = fs::absolute(file).lexically_normal();
+  return load(text.str(), label, absolute.string(), absolute.parent_path(), overrides);
+}
+
+LoadedCase load_case_from_string(std::string_view yaml, std::string_view file_label,
+                                 const std::vector<std::string>& overrides) {
+  const std::string label(file_label);
+  const fs::path directory = fs::absolute(fs::path(label)).lexically_normal().parent_path();
+  return load(yaml, label, label, directory, overrides);
+}
+
+}  // namespace isphbs

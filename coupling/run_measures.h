@@ -1,0 +1,39 @@
+#pragma once
+// What a run measures from the particle field: body loads (eq. 19), free-surface
+// elevation at gauges, pressure at probes, the dam-break front and column height,
+// fluid area and energy. Free functions of the particles; no state.
+#include <span>
+#include <vector>
+
+#include "coupling/body_model.h"
+#include "fluid/fluid_parameters.h"
+#include "fluid/particles.h"
+
+namespace isphbs {
+
+/// Hydrodynamic load on body `index`: F = Σ −Pᵢ nᵢ ΔSᵢ, M = Σ (rᵢ − r_c) × fᵢ about the
+/// centre of mass (eq. 19; pressure part — the viscous stress is not yet included).
+BodyLoad pressure_load(const ParticleSet& particles, int index, const Vec2& centre);
+
+/// Free-surface elevation at x: the top of the highest fluid particle within 1.5 dx of x
+/// (its centre + dx/2), relative to `still_level`; NaN when no fluid stands there.
+double surface_elevation(const ParticleSet& particles, double x, double dx, double still_level);
+
+/// Pressure at a point: Shepard average of fluid and wall particles within the kernel
+/// support (dummies left out: they carry extrapolated values); NaN when none is near.
+double pressure_at(const ParticleSet& particles, const Vec2& point, const FluidParameters& fluid);
+
+/// Leading edge of the fluid along the floor: the right-most particle among those within
+/// 1.5 dx of the lowest, plus dx/2 (the OpenFOAM reference crosses α = 0.5 there).
+double front_position(const ParticleSet& particles, double dx);
+
+/// Height of the fluid at the left-most fluid column, plus dx/2.
+double column_height(const ParticleSet& particles, double dx);
+
+/// Fluid area from the particle number density (eq. 21): V σ₀/σᵢ inside, V at the surface.
+double fluid_area(const ParticleSet& particles, const FluidParameters& fluid, double sigma0);
+
+/// Kinetic + potential energy of the fluid per metre of span (potential from y = 0).
+double fluid_energy(const ParticleSet& particles, const FluidParameters& fluid);
+
+}  // namespace isphbs

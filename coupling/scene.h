@@ -1,0 +1,40 @@
+#pragma once
+// Building a scene from a validated case: the fluid parameters, the particles of walls,
+// bodies and fluid blocks, and the body models with their shared world. Only what the
+// case declares is built (docs/architecture.md); `isphbs check` prints describe().
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "coupling/body_model.h"
+#include "coupling/case_reader.h"
+#include "fluid/fluid_parameters.h"
+#include "fluid/particles.h"
+
+namespace isphbs {
+
+struct SceneBody {
+  std::string name;
+  std::unique_ptr<BodyModel> model;
+  std::vector<Vec2> outline;  ///< body frame, counter-clockwise
+  BodyKinematics initial;
+};
+
+struct Scene {
+  FluidParameters fluid;
+  ParticleSet particles;
+  std::unique_ptr<BodyWorld> world;  ///< null when the case has no bodies
+  std::vector<SceneBody> bodies;     ///< index = the particles' `body` field
+  double still_water_level = 0.0;
+  Vec2 domain_min = Vec2::Zero(), domain_max = Vec2::Zero();  ///< particles beyond are lost
+  /// One line per thing built, for `isphbs check` and the log.
+  std::vector<std::string> description;
+};
+
+/// Throws CaseError (with the key path and line) for geometry that cannot be built:
+/// bodies outside the tank or overlapping, blocks left empty by the walls.
+Scene build_scene(const LoadedCase& loaded);
+
+FluidParameters fluid_parameters(const CaseConfig& config);
+
+}  // namespace isphbs

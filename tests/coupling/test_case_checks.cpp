@@ -1,0 +1,213 @@
+// Checks across keys of a case file: geometry, bodies and what refers to them, waves,
+// reference data and files on disk, each refused at the offending key and line.
+#include <gtest/gtest.h>
+
+#include "coupling/case_reader.h"
+#include "tests/coupling/case_test_support.h"
+
+namespace isphbs {
+namespace {
+
+using namespace case_test;
+
+// ---- geometry ----
+
+TEST(CaseGeometry, InvertedBoxIsRefused) {
+  EXPECT_TRUE(
+      refused("name: t\ntime: {end: 1}\nfluid:\n  dx: 0.01\n  blocks:\n    - box: {min: [1, 0], "
+              "max: [0, 1]}\n",
+              "fluid.blocks.0.box", 6, "min.x = 1 is not below max.x = 0"));
+}
+TEST(CaseGeometry, ClockwisePolygonIsRefusedAsClockwise) {
+  EXPECT_TRUE(refused(kMinimal + "    - polygon: [[0, 0], [0, 1], [1, 0]]\n",
+                      "fluid.blocks.1.polygon", 7, "list the vertices counter-clockwise"));
+}
+TEST(CaseGeometry, PolygonWithTwoVerticesIsRefused) {
+  EXPECT_TRUE(refused(kMinimal + "    - polygon: [[0, 0], [1, 0]]\n", "fluid.blocks.1.polygon", 7,
+                      "needs at least 3 points"));
+}
+TEST(CaseGeometry, SelfIntersectingPolygonIsRefused) {
+  EXPECT_TRUE(refused(kMinimal + "    - polygon: [[0, 0], [1, 0], [0, 1], [1, 1]]\n",
+                      "fluid.blocks.1.polygon", 7, "must not intersect itself"));
+}
+TEST(CaseGeometry, BlockWithBoxAndPolygonIsRefused) {
+  EXPECT_TRUE(refused(kMinimal + "      polygon: [[0, 0], [1, 0], [0, 1]]\n",
+                      "fluid.blocks.0.polygon", 7, "cannot be given together with 'box'"));
+}
+TEST(CaseGeometry, CosineAmplitudeAsLargeAsTheBoxIsRefused) {
+  EXPECT_TRUE(refused(kMinimal + "      surface: {amplitude: 0.5, wavenumber: 6.28}\n",
+                      "fluid.blocks.0.surface.amplitude", 7,
+                      "must be smaller than the box height 0.5"));
+}
+TEST(CaseGeometry, WallWithZeroLengthSegmentIsRefused) {
+  EXPECT_TRUE(refused(kMinimal + "walls:\n  - polyline: [[0, 1], [0, 0], [0, 0], [1, 0]]\n",
+                      "walls.0.polyline", 8, "zero-length segment"));
+}
+TEST(CaseGeometry, WallWithOnePointIsRefused) {
+  EXPECT_TRUE(refused(kMinimal + "walls:\n  - polyline: [[0, 1]]\n", "walls.0.polyline", 8,
+                      "needs at least 2 points"));
+}
+TEST(CaseGeometry, WallVisitingAPointTwiceIsRefused) {
+  EXPECT_TRUE(refused(kMinimal + "walls:\n  - polyline: [[0, 1], [0, 0], [1, 0], [0, 0]]\n",
+                      "walls.0.polyline", 8, "point 3 repeats point 1"));
+}
+TEST(CaseGeometry, BodyBoxOfZeroWidthIsRefused) {
+  EXPECT_TRUE(refused(kMinimal + "bodies:\n  - {name: b, shape: {box: {width: 0, height: 1}}, "
+                                 "mass: 1, position: [0, 0]}\n",
+                      "bodies.0.shape.box.width", 8, "must be > 0"));
+}
+TEST(CaseGeometry, CircleOfNegativeRadiusIsRefused) {
+  EXPECT_TRUE(refused(
+      kMinimal +
+          "bodies:\n  - {name: b, shape: {circle: {radius: -1}}, mass: 1, position: [0, 0]}\n",
+      "bodies.0.shape.circle.radius", 8, "must be > 0"));
+}
+
+TEST(CaseGeometry, SurfaceOnAPolygonBlockIsRefused) {
+  EXPECT_TRUE(refused(kMinimal + "    - polygon: [[0, 0], [1, 0], [0, 1]]\n"
+                                 "      surface: {amplitude: 0.1, wavenumber: 1}\n",
+                      "fluid.blocks.1.surface", 8, "applies only together with 'box'"));
+}
+TEST(CaseGeometry, UniformPolygonBodyMustBeCentredOnItsCentroid) {
+  EXPECT_TRUE(refused(
+      kMinimal + "bodies:\n  - {name: b, shape: {polygon: [[0, 0], [1, 0], [1, 1], [0, 1]]},\n"
+                 "     density: 500, position: [0, 0]}\n",
+      "bodies.0.shape.polygon", 8, "centroid [0.5, 0.5]"));
+}
+
+// ---- bodies and what refers to them ----
+
+TEST(CaseBodies, BodyWithNeitherDensityNorMassIsRefused) {
+  EXPECT_TRUE(
+      refused(kMinimal + "bodies:\n  - {name: b, shape: {circle: {radius: 1}}, position: [0, 0]}\n",
+              "bodies.0", 8, "needs one of 'density' or 'mass'"));
+}
+TEST(CaseBodies, BodyWithDensityAndMassIsRefusedSayingWhichToKeep) {
+  EXPECT_TRUE(refused(kBody + "    mass: 10\n", "bodies.0.mass", 12,
+                      "keep density to derive mass and inertia from the shape, or mass"));
+}
+TEST(CaseBodies, NonPositiveInertiaIsRefused) {
+  EXPECT_TRUE(refused(kBody + "    inertia: 0\n", "bodies.0.inertia", 12, "must be > 0"));
+}
+TEST(CaseBodies, DuplicateBodyNamesAreRefused) {
+  EXPECT_TRUE(refused(
+      kBody + "  - {name: box, shape: {circle: {radius: 0.1}}, mass: 1, position: [0, 0]}\n",
+      "bodies.1.name", 12, "already used by bodies.0"));
+}
+TEST(CaseBodies, PrescribedBodyWithoutMotionIsRefused) {
+  EXPECT_TRUE(refused(kBody + "    model: prescribed\n", "bodies.0.model", 12,
+                      "a prescribed body needs a motion"));
+}
+TEST(CaseBodies, MotionOfARigidBodyIsRefused) {
+  EXPECT_TRUE(refused(kBody + "    motion: {y: {amplitude: 0.1}}\n", "bodies.0.motion", 12,
+                      "motion applies only to prescribed bodies"));
+}
+TEST(CaseBodies, MotionTableAndSinesTogetherAreRefused) {
+  EXPECT_TRUE(
+      refused(kBody + "    model: prescribed\n    motion: {y: {amplitude: 0.1}, table: m.csv}\n",
+              "bodies.0.motion.table", 13, "keep either the table or the sines"));
+}
+TEST(CaseBodies, MissingMotionTableIsRefused) {
+  TempDir dir;
+  EXPECT_TRUE(refused(kBody + "    model: prescribed\n    motion: {table: " +
+                          (dir.path() / "none.csv").string() + "}\n",
+                      "bodies.0.motion.table", 13, "does not exist"));
+}
+TEST(CaseBodies, MotionTableIsFoundBesideTheCaseFile) {
+  TempDir dir;
+  dir.write("run1/bodies.csv", "time,body,x,y,angle\n");
+  const fs::path file = dir.write(
+      "case.yaml", kBody + "    model: prescribed\n    motion: {table: run1/bodies.csv}\n");
+  EXPECT_EQ(load_case(file, {}).config.bodies[0].motion.table,
+            (dir.path() / "run1/bodies.csv").string());
+}
+TEST(CaseBodies, DuplicateMooringNamesAreRefused) {
+  const std::string line = "  - {name: m, body: box, fairlead: [0, 0], anchor: [1, 0]}\n";
+  EXPECT_TRUE(refused(kBody + "moorings:\n" + line + line, "moorings.1.name", 14,
+                      "already used by moorings.0"));
+}
+TEST(CaseBodies, MooringToAnUnknownBodyIsRefusedWithSuggestion) {
+  EXPECT_TRUE(
+      refused(kBody + "moorings:\n  - {name: m, body: bx, fairlead: [0, 0], anchor: [1, 0]}\n",
+              "moorings.0.body", 13, "no body named 'bx' (did you mean 'box'?)"));
+}
+TEST(CaseBodies, CatenaryWithoutAxialStiffnessIsRefused) {
+  EXPECT_TRUE(refused(
+      kBody +
+          "moorings:\n  - {name: m, type: catenary, body: box, fairlead: [0, 0], anchor: [1, 0],\n"
+          "     length: 2, mass_per_length: 1}\n",
+      "moorings.0.EA", 13, "a catenary line needs EA > 0"));
+}
+TEST(CaseBodies, LumpedLineOfZeroLengthIsRefused) {
+  EXPECT_TRUE(refused(
+      kBody +
+          "moorings:\n  - {name: m, type: lumped, body: box, fairlead: [0, 0], anchor: [1, 0],\n"
+          "     length: 0, EA: 1e5, mass_per_length: 1}\n",
+      "moorings.0.length", 14, "a lumped line needs length > 0"));
+}
+TEST(CaseBodies, JointWithAnUnknownBodyIsRefused) {
+  EXPECT_TRUE(refused(kBody + "joints:\n  - {bodies: [box, lid], point: [0, 0]}\n",
+                      "joints.0.bodies.1", 13, "no body named 'lid'"));
+}
+TEST(CaseBodies, JointOfABodyToItselfIsRefused) {
+  EXPECT_TRUE(refused(kBody + "joints:\n  - {bodies: [box, box], point: [0, 0]}\n",
+                      "joints.0.bodies.1", 13, "two different bodies"));
+}
+TEST(CaseBodies, JointOfThreeBodiesIsRefused) {
+  EXPECT_TRUE(refused(kBody + "joints:\n  - {bodies: [box, a, b], point: [0, 0]}\n",
+                      "joints.0.bodies", 13, "needs exactly 2 entries, got 3"));
+}
+TEST(CaseBodies, ProbeOnAnUnknownBodyIsRefused) {
+  EXPECT_TRUE(refused(kBody + "probes:\n  - {name: p, body: lid, point: [0, 0]}\n", "probes.0.body",
+                      13, "no body named 'lid'"));
+}
+TEST(CaseBodies, DuplicateGaugeNamesAreRefused) {
+  EXPECT_TRUE(refused(kMinimal + "gauges: [{name: g, x: 1}, {name: g, x: 2}]\n", "gauges.1.name", 7,
+                      "already used"));
+}
+TEST(CaseBodies, DuplicateProbeNamesAreRefused) {
+  EXPECT_TRUE(
+      refused(kMinimal + "probes:\n  - {name: p, point: [0, 0]}\n  - {name: p, point: [1, 0]}\n",
+              "probes.1.name", 9, "already used by probes.0"));
+}
+
+// ---- waves and references ----
+
+TEST(CaseWaves, RelaxationMakerNeedsItsZoneInOrder) {
+  EXPECT_TRUE(refused(kMinimal + "waves:\n  maker: {type: relaxation, from: 2, to: 1, height: 0.1, "
+                                 "period: 1, depth: 0.5}\n",
+                      "waves.maker.to", 8, "needs from < to"));
+}
+TEST(CaseWaves, StokesTheoryOnAPistonIsRefused) {
+  EXPECT_TRUE(refused(
+      kMinimal +
+          "waves:\n  maker: {type: piston, theory: stokes2, height: 0.1, period: 1, depth: 0.5}\n",
+      "waves.maker.theory", 8, "stokes2 waves come from a relaxation maker"));
+}
+TEST(CaseReference, MissingReferenceFileIsRefused) {
+  EXPECT_TRUE(refused(
+      kMinimal + "reference:\n  - {name: r, quantity: front, file: /nonexistent/front.csv}\n",
+      "reference.0.file", 8, "does not exist"));
+}
+TEST(CaseReference, QuantityOfAnUnknownGaugeIsRefused) {
+  EXPECT_TRUE(refused(kMinimal + "reference:\n  - {name: r, quantity: period.g9, value: 1}\n",
+                      "reference.0.quantity", 8, "no gauge named 'g9' (the case has none)"));
+}
+
+TEST(CaseReference, FileAndValueTogetherAreRefused) {
+  EXPECT_TRUE(
+      refused(kMinimal + "reference:\n  - {name: r, quantity: front, value: 1, file: f.csv}\n",
+              "reference.0.value", 8, "a time series or a single value"));
+}
+TEST(CaseReference, EmptyTimeWindowIsRefused) {
+  EXPECT_TRUE(
+      refused(kMinimal + "reference:\n  - {name: r, quantity: hydrostatic, t_min: 2, t_max: 1}\n",
+              "reference.0.t_max", 8, "needs t_min < t_max"));
+}
+TEST(CaseReference, UnknownQuantityListsTheForms) {
+  EXPECT_TRUE(refused(kMinimal + "reference:\n  - {name: r, quantity: speed, value: 1}\n",
+                      "reference.0.quantity", 8, "allowed: front, column_height"));
+}
+
+}  // namespace
+}  // namespace isphbs
