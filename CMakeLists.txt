@@ -15,6 +15,11 @@ option(ISPHBS_BUILD_TESTS "Build the test suite" ON)
 option(ISPHBS_BUILD_BENCHMARKS "Build the benchmarks" ON)
 
 add_compile_options(-Wall -Wextra -Werror)
+# GCC 12's -Wrestrict misfires on std::string concatenation at -O2/-O3 (GCC bug 105329);
+# every other warning stays an error.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 if(ISPHBS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)

@@ -48,8 +48,11 @@ struct FluidConfig {
   std::string kernel = "wendland_c2";  ///< wendland_c2 | cubic_spline
   double h_over_dx = 1.3;
   double free_surface_threshold = 1.5;
+  double free_surface_offset = 0.5;     ///< in dx: where P = 0 beyond a surface particle
+  std::string laplacian = "corrected";  ///< corrected | shao_lo
   double shifting = 2.0;
   double density_relaxation = 0.0;
+  double pressure_floor = 0.0;          ///< tension cut-off, Pa
   SolverConfig solver;
   std::vector<FluidBlock> blocks;
 };

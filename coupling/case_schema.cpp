@@ -92,11 +92,18 @@ MapSpec fluid_keys() {
       field("free_surface_threshold", &F::free_surface_threshold, "-",
             "div r below which a particle is on the free surface")
           .range(positive),
+      field("free_surface_offset", &F::free_surface_offset, "dx",
+            "distance from a free-surface particle to where P = 0, in units of dx")
+          .range(between(0.0, 1.0)),
+      field("laplacian", &F::laplacian, "", "PPE Laplacian: Shao-Lo with or without the SFDI linear correction")
+          .choices({"corrected", "shao_lo"}),
       field("shifting", &F::shifting, "-", "particle shifting coefficient; 0 disables")
           .range(non_negative),
       field("density_relaxation", &F::density_relaxation, "-",
             "alpha of the mixed PPE source; 0 = pure divergence-free")
           .range(between(0.0, 1.0)),
+      field("pressure_floor", &F::pressure_floor, "Pa",
+            "tension cut-off: PPE pressures below it are raised to it"),
       section("solver", &F::solver, solver_keys(), "pressure Poisson solver"),
       section("blocks", &F::blocks, fluid_block_keys(),
               "regions filled with fluid at rest, hydrostatic pressure")

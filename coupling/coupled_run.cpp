@@ -35,6 +35,7 @@ struct StepStats {
   long ppe_iterations = 0;
   int ppe_iterations_max = 0;
   int ppe_failures = 0;
+  int direct_fallbacks = 0;
   double dt_min = std::numeric_limits<double>::infinity(), dt_sum = 0.0;
   long lost = 0;
   std::map<std::string, long> limit_count;
@@ -170,9 +171,12 @@ RunOutcome run_case(const LoadedCase& loaded, Scene scene, const RunOptions& opt
     if (max_speed > 0.0) limit_by(c.time.cfl * h / max_speed, "cfl");
     if (fp.viscosity > 0.0) limit_by(viscous_limit * h * h / fp.viscosity, "viscous");
     if (max_accel > 0.0) limit_by(acceleration_limit * std::sqrt(h / max_accel), "acceleration");
-    const double t_next_out = next_output * c.time.output_interval;
-    if (t + dt > t_next_out - 1e-12 * t_end) dt = std::max(t_next_out - t, 1e-12);
-    if (t + dt > t_end) dt = t_end - t;
+    // Land on the next output time in equal steps: a sliver of a step would give an
+    // impulsive pressure ∝ 1/Δt and a spurious acceleration that shrinks the next steps.
+    const double t_next_out = std::min(next_output * c.time.output_interval, t_end);
+    const double remaining = t_next_out - t;
+    if (remaining <= dt * (1.0 + 1e-9)) dt = remaining;
+    else dt = remaining / std::ceil(remaining / dt);
     ++stats.limit_count[limit];
 
     // Coupling, explicit staggered: the bodies advance under the loads of the last step
@@ -188,6 +192,7 @@ RunOutcome run_case(const LoadedCase& loaded, Scene scene, const RunOptions& opt
     t += dt;
     ++stats.steps;
     stats.ppe_iterations += r.solve.iterations;
+    stats.direct_fallbacks += r.direct_fallback;
     stats.ppe_iterations_max = std::max(stats.ppe_iterations_max, r.solve.iterations);
     stats.dt_min = std::min(stats.dt_min, dt);
     stats.dt_sum += dt;
@@ -269,10 +274,15 @@ RunOutcome run_case(const LoadedCase& loaded, Scene scene, const RunOptions& opt
   s["ppe_iterations_mean"] = stats.steps > 0 ? static_cast<double>(stats.ppe_iterations) / stats.steps : 0.0;
   s["ppe_iterations_max"] = stats.ppe_iterations_max;
   s["ppe_failures"] = stats.ppe_failures;
+  s["ppe_direct_fallbacks"] = stats.direct_fallbacks;
   s["dt_min"] = stats.steps > 0 ? stats.dt_min : 0.0;
   s["dt_mean"] = stats.steps > 0 ? stats.dt_sum / stats.steps : 0.0;
   s["dt_limits"] = stats.limit_count;
   s["particles_lost"] = stats.lost;
+  double speed = 0.0;
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (is_fluid(ps.kind[i])) speed = std::max(speed, ps.velocity[i].norm());
+  s["fluid_max_speed"] = speed;
   const double area1 = fluid_area(ps, fp, fluid.reference_density());
   s["volume_drift"] = area0 > 0 ? area1 / area0 - 1.0 : 0.0;
   s["energy"] = {{"initial", energy0}, {"final", fluid_energy(ps, fp)}};

@@ -188,7 +188,8 @@ CsvColumns read_csv_columns(const std::filesystem::path& path) {
   std::string line;
   for (std::size_t number = 1; std::getline(in, line); ++number) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (trimmed(line).empty()) continue;
+    // Blank lines and '#' comments (the provenance notes of reference data) are skipped.
+    if (trimmed(line).empty() || trimmed(line).front() == '#') continue;
     auto row = split_line(line);
     if (!row) throw std::runtime_error(location(path, number) + ": unbalanced quotes");
     if (table.names.empty()) {

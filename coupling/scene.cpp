@@ -47,8 +47,11 @@ FluidParameters fluid_parameters(const CaseConfig& c) {
   p.dx = c.fluid.dx;
   p.kernel = Kernel::from_name(c.fluid.kernel, c.fluid.h_over_dx * c.fluid.dx);
   p.free_surface_threshold = c.fluid.free_surface_threshold;
+  p.free_surface_offset = c.fluid.free_surface_offset;
+  p.laplacian_correction = c.fluid.laplacian == "corrected";
   p.shifting = c.fluid.shifting;
   p.density_relaxation = c.fluid.density_relaxation;
+  p.pressure_floor = c.fluid.pressure_floor;
   p.solver.method = c.fluid.solver.method;
   p.solver.preconditioner = c.fluid.solver.preconditioner;
   p.solver.tolerance = c.fluid.solver.tolerance;
@@ -157,8 +160,11 @@ Scene build_scene(const LoadedCase& loaded) {
   scene.still_water_level = c.fluid.still_water_level.value_or(top);
   // Hydrostatic start (a warm start for the first PPE; the PPE decides).
   const double rho_g = c.fluid.density * c.fluid.gravity.norm();
-  for (std::size_t i = fluid_before; i < ps.size(); ++i)
+  for (std::size_t i = fluid_before; i < ps.size(); ++i) {
     ps.pressure[i] = rho_g * std::max(0.0, scene.still_water_level - ps.position[i].y());
+    // ∇P = ρg seeds the free-surface normal of the first step (eq. 15).
+    ps.pressure_gradient[i] = c.fluid.density * c.fluid.gravity;
+  }
   said.push_back(format_count("fluid particles", ps.count(Kind::fluid)) + " in " +
                  format_count("blocks", c.fluid.blocks.size()) + ", dx = " + std::to_string(dx) + " m");
   said.push_back(format_count("wall", ps.count(Kind::wall) + ps.count(Kind::body_wall)) + " and " +

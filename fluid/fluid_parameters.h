@@ -28,11 +28,15 @@ struct FluidParameters {
   bool laplacian_correction = true;
   double shifting = 2.0;                ///< A of eq. (6); 0 disables shifting
   double density_relaxation = 0.0;      ///< α of the mixed PPE source, eq. (3)
+  double pressure_floor = 0.0;          ///< tension cut-off, Pa (method.md §1)
   PressureSolverSettings solver;
 
   double volume() const { return dx * dx; }
   double h() const { return kernel.h(); }
   double eta2() const { return 0.01 * h() * h(); }  ///< η = 0.1h of eq. (9)
+  /// c₀ of eq. (9b): on a full lattice the Shao–Lo sum gives c₀∇² (c₀ ≈ 0.963 for
+  /// Wendland C2 at h/dx = 1.3, η = 0.1h), so its weights are divided by c₀.
+  double laplacian_scale() const;
 };
 
 }  // namespace isphbs

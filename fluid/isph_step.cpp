@@ -2,8 +2,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "fluid/sph_operators.h"
 
@@ -89,10 +87,11 @@ void IsphStep::predict(const ParticleSet& ps, double dt) {
       u_star_[i] = ps.velocity[i] + a * dt;
       x_star_[i] = x[i] + u_star_[i] * dt;
     } else {
-      // Eq. (18): the wall's "predicted" velocity is what the fluid at the wall would
-      // have before projection, so that ∇·u* carries no jump a still tank cannot have.
+      // Eq. (18): the wall's "predicted" velocity is what fluid at the wall would have
+      // before the projection that leaves it moving with the wall, u*_w = u_w + (Δt/ρ)∇P_w,
+      // so that ∇·u* carries no jump a still tank cannot have.
       const auto w = is_dummy(ps.kind[i]) && ps.wall_of[i] >= 0 ? static_cast<std::size_t>(ps.wall_of[i]) : i;
-      u_star_[i] = ps.velocity[w] + dt * (g - ps.acceleration[w]);
+      u_star_[i] = ps.velocity[w] + (dt / params_.density) * wall_gradient_[w];
       x_star_[i] = x[i];
     }
   }
@@ -174,6 +173,27 @@ void IsphStep::compute_sfdi_moments(const ParticleSet& ps, std::span<const Vec2>
   }
 }
 
+void IsphStep::compute_wall_gradients(const ParticleSet& ps, std::span<const Vec2> x, double dt) {
+  const std::size_t n = ps.size();
+  wall_gradient_.assign(n, Vec2::Zero());
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!is_wall(ps.kind[i])) continue;
+    // ū_f: Shepard average of the fluid velocity uⁿ around the wall particle.
+    Vec2 u = Vec2::Zero();
+    double w_sum = 0.0;
+    for (int j : neighbours_.of(i)) {
+      const auto js = static_cast<std::size_t>(j);
+      if (!is_fluid(ps.kind[js])) continue;
+      const double w = params_.kernel.value((x[js] - x[i]).norm());
+      u += w * ps.velocity[js];
+      w_sum += w;
+    }
+    const Vec2 u_fluid = w_sum > 0.0 ? Vec2(u / w_sum) : ps.velocity[i];
+    wall_gradient_[i] = wall_pressure_gradient(params_, ps.normal[i], ps.acceleration[i], ps.velocity[i], u_fluid, dt);
+  }
+}
+
 void IsphStep::solve_pressure(ParticleSet& ps, double dt, StepReport& report) {
   const std::size_t n = ps.size();
   const std::span<const Vec2> x = x_star_;
@@ -199,7 +219,7 @@ void IsphStep::solve_pressure(ParticleSet& ps, double dt, StepReport& report) {
   times_.operators += seconds_since(t0);
 
   t0 = Clock::now();
-  assemble_ppe(PpeInputs{ps, x, divergence_, density_ratio_, surface_normal_, moment_, active_, neighbours_},
+  assemble_ppe(PpeInputs{ps, x, divergence_, density_ratio_, surface_normal_, moment_, active_, wall_gradient_, neighbours_},
                params_, dt, ppe_);
   report.dry_walls = ppe_.dry_walls;
   report.singular_rows = ppe_.singular_rows;
@@ -211,17 +231,35 @@ void IsphStep::solve_pressure(ParticleSet& ps, double dt, StepReport& report) {
   for (std::size_t r = 0; r < rows; ++r)
     solution_[static_cast<Eigen::Index>(r)] = ps.pressure[static_cast<std::size_t>(ppe_.particle_of[r])];
   report.solve = solver_->solve(ppe_.matrix, ppe_.rhs, solution_);
+  if (!report.solve.converged && params_.solver.method != "umfpack") {
+    // A Krylov breakdown is not a verdict on the physics: retry once with the direct
+    // solver from the same guess, and count it.
+    if (!fallback_solver_) fallback_solver_ = PressureSolver::create({"umfpack", "none", params_.solver.tolerance, 1});
+    for (std::size_t r = 0; r < rows; ++r)
+      solution_[static_cast<Eigen::Index>(r)] = ps.pressure[static_cast<std::size_t>(ppe_.particle_of[r])];
+    const int iterations = report.solve.iterations;
+    report.solve = fallback_solver_->solve(ppe_.matrix, ppe_.rhs, solution_);
+    report.solve.iterations += iterations;
+    report.direct_fallback = true;
+  }
   times_.ppe_solve += seconds_since(t0);
 
-  for (std::size_t r = 0; r < rows; ++r)
-    ps.pressure[static_cast<std::size_t>(ppe_.particle_of[r])] = solution_[static_cast<Eigen::Index>(r)];
+  // The tension cut-off (method.md §1) on fluid particles: a free-surface flow open to the
+  // atmosphere cannot pull on its particles, and the tensile instability of particle
+  // methods starts there. Wall values are left alone: above the water line they are the
+  // linear extrapolation that keeps the Neumann rows consistent, not a fluid pressure.
+  for (std::size_t r = 0; r < rows; ++r) {
+    const auto i = static_cast<std::size_t>(ppe_.particle_of[r]);
+    const double p = solution_[static_cast<Eigen::Index>(r)];
+    ps.pressure[i] = is_fluid(ps.kind[i]) ? std::max(params_.pressure_floor, p) : p;
+  }
   // Eq. (17): dummies follow their wall particle.
   for (std::size_t i = 0; i < n; ++i) {
     if (!is_dummy(ps.kind[i])) continue;
     const int w = ps.wall_of[i];
     if (w < 0) { ps.pressure[i] = 0.0; continue; }
     const auto ws = static_cast<std::size_t>(w);
-    ps.pressure[i] = ps.pressure[ws] + dummy_pressure_offset(params_, x[i], x[ws], ps.acceleration[ws]);
+    ps.pressure[i] = ps.pressure[ws] + dummy_pressure_offset(wall_gradient_[ws], x[i], x[ws]);
   }
 }
 
@@ -289,6 +327,7 @@ StepReport IsphStep::advance(ParticleSet& ps, double dt) {
   StepReport report;
   search_neighbours(ps);
   auto t0 = Clock::now();
+  compute_wall_gradients(ps, ps.position, dt);
   predict(ps, dt);
   mark_contact(ps, x_star_);
   mark_free_surface(ps, x_star_);

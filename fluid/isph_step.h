@@ -28,6 +28,7 @@ struct StepReport {
   double max_speed = 0.0;         ///< max |u| of fluid after the step, m/s
   double max_acceleration = 0.0;  ///< max |Δu/Δt| of fluid, m/s²
   bool finite = true;             ///< every fluid position, velocity and pressure finite
+  bool direct_fallback = false;   ///< the iterative PPE solve failed and UMFPACK took over
 };
 
 class IsphStep {
@@ -53,18 +54,20 @@ class IsphStep {
   void mark_contact(const ParticleSet& ps, std::span<const Vec2> x);
   void mark_free_surface(ParticleSet& ps, std::span<const Vec2> x);
   void compute_sfdi_moments(const ParticleSet& ps, std::span<const Vec2> x);
+  void compute_wall_gradients(const ParticleSet& ps, std::span<const Vec2> x, double dt);
   void solve_pressure(ParticleSet& ps, double dt, StepReport& report);
   void correct(ParticleSet& ps, double dt, StepReport& report);
   void shift(ParticleSet& ps, double dt);
 
   FluidParameters params_;
   std::unique_ptr<PressureSolver> solver_;
+  std::unique_ptr<PressureSolver> fallback_solver_;
   CellGrid grid_;
   NeighbourList neighbours_;
   PhaseTimes times_;
   double sigma0_ = 0.0;
   // Work arrays kept across steps so the hot loop does not allocate.
-  std::vector<Vec2> x_star_, u_star_, surface_normal_, grad_c_;
+  std::vector<Vec2> x_star_, u_star_, surface_normal_, grad_c_, wall_gradient_;
   std::vector<double> divergence_, density_ratio_;
   std::vector<SfdiMoment> moment_;
   std::vector<std::uint8_t> active_;

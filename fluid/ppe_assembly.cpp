@@ -15,8 +15,7 @@ struct Entry {
 /// Collects one row: coefficients by particle, dummies folded into their wall column.
 class RowBuilder {
  public:
-  RowBuilder(const PpeInputs& in, const FluidParameters& p, const std::vector<int>& unknown_of)
-      : in_(in), p_(p), unknown_of_(unknown_of) {}
+  RowBuilder(const PpeInputs& in, const std::vector<int>& unknown_of) : in_(in), unknown_of_(unknown_of) {}
 
   void reset() { entries_.clear(); rhs_ = 0.0; }
   /// Adds c·P_j to the row's left-hand side.
@@ -27,7 +26,7 @@ class RowBuilder {
       const int w = ps.wall_of[j];
       if (w < 0) return;  // an orphan dummy has P = 0
       const auto ws = static_cast<std::size_t>(w);
-      rhs_ -= c * dummy_pressure_offset(p_, in_.position[j], in_.position[ws], ps.acceleration[ws]);
+      rhs_ -= c * dummy_pressure_offset(in_.wall_gradient[ws], in_.position[j], in_.position[ws]);
       entries_.push_back({unknown_of_[ws], c});
     } else {
       entries_.push_back({unknown_of_[j], c});
@@ -49,7 +48,6 @@ class RowBuilder {
 
  private:
   const PpeInputs& in_;
-  const FluidParameters& p_;
   const std::vector<int>& unknown_of_;
   std::vector<Entry> entries_;
   double rhs_ = 0.0;
@@ -64,6 +62,7 @@ void assemble_ppe(const PpeInputs& in, const FluidParameters& p, double dt, PpeS
   const Kernel& kernel = p.kernel;
   const double volume = p.volume(), eta2 = p.eta2(), support = kernel.support();
   const double delta = p.free_surface_offset * p.dx;
+  const double lap_scale = 1.0 / p.laplacian_scale();
 
   out.unknown_of.assign(n, -1);
   out.particle_of.clear();
@@ -85,7 +84,7 @@ void assemble_ppe(const PpeInputs& in, const FluidParameters& p, double dt, PpeS
 
 #pragma omp parallel reduction(+ : dry, singular)
   {
-    RowBuilder row(in, p, out.unknown_of);
+    RowBuilder row(in, out.unknown_of);
 #pragma omp for schedule(static)
     for (std::size_t r = 0; r < rows; ++r) {
       const auto i = static_cast<std::size_t>(out.particle_of[r]);
@@ -121,7 +120,7 @@ void assemble_ppe(const PpeInputs& in, const FluidParameters& p, double dt, PpeS
           const auto js = static_cast<std::size_t>(j);
           const Vec2 rij = x[i] - x[js];
           if (!active(js) || rij.squaredNorm() >= support * support) continue;
-          const double a = laplacian_weight(rij, kernel, volume, eta2);
+          const double a = lap_scale * laplacian_weight(rij, kernel, volume, eta2);
           diag += a;
           row.add(js, -a);
           s -= a * rij;
@@ -145,7 +144,7 @@ void assemble_ppe(const PpeInputs& in, const FluidParameters& p, double dt, PpeS
         row.add_rhs(source);
         sign = -1.0;  // the Laplacian's diagonal is negative
       } else {
-        // Wall particle, eq. (16): Σₖ cₖ (Pₖ − Pᵢ) = ρ n·(g − a_w), cₖ = n·M⁻¹ wₖ Δxₖ/rₖ².
+        // Wall particle, eq. (16): Σₖ cₖ (Pₖ − Pᵢ) = n·∇P_w, cₖ = n·M⁻¹ wₖ Δxₖ/rₖ².
         const bool wet = active(i);
         if (!wet || m.singular) {
           dry += !wet;
@@ -162,7 +161,7 @@ void assemble_ppe(const PpeInputs& in, const FluidParameters& p, double dt, PpeS
             diag -= c;
           }
           row.add(i, diag);
-          row.add_rhs(p.density * nw.dot(p.gravity - ps.acceleration[i]));
+          row.add_rhs(nw.dot(in.wall_gradient[i]));
           sign = -1.0;  // fluid lies along +n, so the diagonal is negative
         }
       }

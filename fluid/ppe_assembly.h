@@ -5,6 +5,7 @@
 //   wall rows          — SFDI Neumann condition n·∇P = ρ n·(g − a_w), eq. (16)
 // Dummy particles are not unknowns: their pressure is the affine extrapolation (17) of
 // their wall particle's, so their coefficients land in the wall particle's column.
+#include <algorithm>
 #include <span>
 #include <vector>
 
@@ -25,6 +26,7 @@ struct PpeInputs {
   std::span<const Vec2> surface_normal;      ///< unit outward normal (free-surface particles)
   std::span<const SfdiMoment> moment;        ///< SFDI M⁻¹ per particle
   std::span<const std::uint8_t> active;      ///< solids in contact with fluid, eq. (19)
+  std::span<const Vec2> wall_gradient;       ///< ∇P imposed at wall particles, eq. (16)
   const NeighbourList& neighbours;
 };
 
@@ -45,13 +47,26 @@ inline bool sfdi_uses(Kind ki, Kind kj) { return is_fluid(ki) || !is_dummy(kj); 
 /// A solid particle is active — takes part in the fluid's operators and carries a Neumann
 /// row — when fluid stands within this many dx of it (eq. 19). Walls above the water
 /// line are thus at atmospheric pressure and stay out of the fluid's stencils, while the
-/// floor under a thin film (fluid dx/2 away) keeps holding it up.
-inline constexpr double contact_distance_fraction = 1.0;
+/// floor under a thin film (fluid dx/2 away) keeps holding it up. 1.5 dx: a lattice cut
+/// by a slope leaves wall particles up to about 1.2 dx from the nearest fluid, while the
+/// first wall particle above a still water line is √(0.5² + 1.5²) = 1.58 dx away.
+inline constexpr double contact_distance_fraction = 1.5;
 
-/// Pressure of dummy particle d from its wall particle w, eq. (17).
-inline double dummy_pressure_offset(const FluidParameters& p, const Vec2& xd, const Vec2& xw,
-                                    const Vec2& aw) {
-  return p.density * (p.gravity - aw).dot(xd - xw);
+/// Pressure of dummy particle d relative to its wall particle w, eq. (17): the wall's
+/// imposed gradient carried linearly behind it, so dummies agree with the Neumann row.
+inline double dummy_pressure_offset(const Vec2& wall_gradient, const Vec2& xd, const Vec2& xw) {
+  return wall_gradient.dot(xd - xw);
+}
+
+/// The pressure gradient a wall particle imposes, eq. (16):
+/// ∇P_w = ρ (g − a_w) + n (ρ/Δt) min(0, n·(ū_f − u_w)).
+/// The second term is the impermeability part of the exact projection condition: fluid
+/// reaching the wall faster than the wall moves (after an impact, or from the last step's
+/// projection error) is stopped; a receding flow separates at P = 0 instead of sticking.
+inline Vec2 wall_pressure_gradient(const FluidParameters& p, const Vec2& normal, const Vec2& wall_acceleration,
+                                   const Vec2& wall_velocity, const Vec2& fluid_velocity, double dt) {
+  const double approach = std::min(0.0, normal.dot(fluid_velocity - wall_velocity));
+  return p.density * (p.gravity - wall_acceleration) + (p.density * approach / dt) * normal;
 }
 
 void assemble_ppe(const PpeInputs& in, const FluidParameters& params, double dt, PpeSystem& out);

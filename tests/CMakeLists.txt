@@ -13,7 +13,9 @@ foreach(module fluid coupling bodies)
     target_compile_definitions(${module}_${name} PRIVATE
       ISPHBS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ISPHBS_BINARY="$<TARGET_FILE:isphbs>")
     add_dependencies(${module}_${name} isphbs)
-    gtest_discover_tests(${module}_${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+    # libgomp's default spin-wait makes 2-thread runs crawl when the cores are shared (CI).
+    gtest_discover_tests(${module}_${name} PROPERTIES LABELS unit ENVIRONMENT OMP_WAIT_POLICY=passive
+                         DISCOVERY_TIMEOUT 60)
   endforeach()
 endforeach()
 
