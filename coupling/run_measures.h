@@ -12,7 +12,7 @@
 namespace isphbs {
 
 /// Hydrodynamic load on body `index`: F = Σ −Pᵢ nᵢ ΔSᵢ, M = Σ (rᵢ − r_c) × fᵢ about the
-/// centre of mass (eq. 19; pressure part — the viscous stress is not yet included).
+/// centre of mass (eq. 21; pressure part — the viscous stress is not yet included).
 BodyLoad pressure_load(const ParticleSet& particles, int index, const Vec2& centre);
 
 /// Free-surface elevation at x: the top of the highest fluid particle within 1.5 dx of x
@@ -30,7 +30,7 @@ double front_position(const ParticleSet& particles, double dx);
 /// Height of the fluid at the left-most fluid column, plus dx/2.
 double column_height(const ParticleSet& particles, double dx);
 
-/// Fluid area from the particle number density (eq. 21): V σ₀/σᵢ inside, V at the surface.
+/// Fluid area from the particle number density (eq. 23): V σ₀/σᵢ inside, V at the surface.
 double fluid_area(const ParticleSet& particles, const FluidParameters& fluid, double sigma0);
 
 /// Kinetic + potential energy of the fluid per metre of span (potential from y = 0).

@@ -268,13 +268,13 @@ void IsphStep::correct(ParticleSet& ps, double dt, StepReport& report) {
   const std::span<const Vec2> x = x_star_;
   double max_speed = 0.0, max_accel = 0.0;
   bool finite = true;
+  const auto active = [&](int j) { return active_[static_cast<std::size_t>(j)] != 0; };
 #pragma omp parallel for schedule(static) reduction(max : max_speed, max_accel) reduction(&& : finite)
   for (std::size_t i = 0; i < n; ++i) {
     if (!is_fluid(ps.kind[i])) continue;
-    // Eq. (4): uⁿ⁺¹ = u* − (Δt/ρ)∇Pⁿ⁺¹ with the SFDI gradient (12) at r*.
-    const Vec2 grad_p = sfdi_gradient(x[i], ps.pressure[i], moment_[i], x, neighbours_.of(i),
-                                      params_.kernel, [&](int j) { return active_[static_cast<std::size_t>(j)] != 0; },
-                                      [&](int j) { return ps.pressure[static_cast<std::size_t>(j)]; });
+    // Eq. (4): uⁿ⁺¹ = u* − (Δt/ρ)∇Pⁿ⁺¹ with the corrected SPH gradient (8b) at r*.
+    const Vec2 grad_p = corrected_gradient(i, x, neighbours_.of(i), params_.kernel, params_.volume(), active,
+                                           [&](std::size_t j) { return ps.pressure[j]; });
     const Vec2 u_new = u_star_[i] - (dt / params_.density) * grad_p;
     ps.pressure_gradient[i] = grad_p;
     // Eq. (5): rⁿ⁺¹ = rⁿ + ½(uⁿ + uⁿ⁺¹)Δt.
@@ -303,8 +303,11 @@ void IsphStep::shift(ParticleSet& ps, double dt) {
     if (!is_fluid(ps.kind[i])) continue;
     // Eq. (6) (Lind et al. 2012): δr = −D ∇C, D = A h |u| Δt, with the anti-clustering
     // factor 1 + R (W/W(dx))⁴; normal part removed at the free surface.
+    // Solids out of contact are left out: counting the dry wall above a water line as
+    // matter would push the fluid off the wall, exposing more wall — a runaway.
     Vec2 gc = Vec2::Zero();
     for (int j : neighbours_.of(i)) {
+      if (!active_[static_cast<std::size_t>(j)]) continue;
       const Vec2 rij = x[i] - x[static_cast<std::size_t>(j)];
       const double w = params_.kernel.value(rij.norm()) / w_dx;
       gc += volume * (1.0 + shifting_r * w * w * w * w) * kernel_gradient(rij, params_.kernel);

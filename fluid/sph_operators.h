@@ -47,6 +47,23 @@ double corrected_divergence(std::size_t i, std::span<const Vec2> x, std::span<co
   return div;
 }
 
+/// Corrected gradient ∇fᵢ = Σⱼ Vⱼ (fⱼ − fᵢ) Lᵢ∇ᵢWᵢⱼ, eq. (8b): exact for linear f, and
+/// the pressure gradient of the momentum update (a kernel-smoothed difference, unlike the
+/// 1/r²-weighted SFDI fit that a close pair dominates).
+template <class Use, class Field>
+Vec2 corrected_gradient(std::size_t i, std::span<const Vec2> x, std::span<const int> nbrs, const Kernel& kernel,
+                        double volume, Use&& use, Field&& f) {
+  const Mat2 L = kernel_gradient_correction(x[i], x, nbrs, kernel, volume, use);
+  Vec2 g = Vec2::Zero();
+  const double fi = f(i);
+  for (int j : nbrs) {
+    if (!use(j)) continue;
+    const auto js = static_cast<std::size_t>(j);
+    g += volume * (f(js) - fi) * kernel_gradient(x[i] - x[js], kernel);
+  }
+  return L * g;
+}
+
 /// Position divergence ∇·rᵢ = −Σⱼ Vⱼ rᵢⱼ·∇ᵢWᵢⱼ (≈ 2 in a full 2D support), eq. (14).
 template <class Use>
 double position_divergence(std::size_t i, std::span<const Vec2> x, std::span<const int> nbrs,

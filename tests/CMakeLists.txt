@@ -20,3 +20,7 @@ foreach(module fluid coupling bodies)
 endforeach()
 
 add_subdirectory(regression)
+
+if(ISPHBS_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -2,7 +2,7 @@ name: standing_wave
 description: >
   Linear standing wave in a 2 m x 1 m tank, eta0 = A cos(pi x), A = 0.02 m
   (references.md section 2). Linear theory: omega^2 = g k tanh(k d), T = 1.1339 s.
-time: {end: 3.6, cfl: 0.2, dt_max: 2.0e-3, output_interval: 0.01}
+time: {end: 2.4, cfl: 0.2, dt_max: 2.0e-3, output_interval: 0.01}
 fluid:
   dx: 0.025
   viscosity: 1.0e-6

@@ -1,0 +1,234 @@
+#include "tests/bench/step_timing.h"
+
+#include <omp.h>
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "fluid/isph_step.h"
+#include "tests/bench/still_tank.h"
+
+namespace isphbs::bench {
+namespace {
+
+struct Options {
+  long steps = 100;
+  long particles = 80000;
+  int threads = 0;  ///< 0: OpenMP default
+  long warmup = 20;
+  double dt = 1.0e-3;
+  std::string json;  ///< empty: no file
+  std::string case_file;
+  bool seed_walls = false;
+};
+
+void usage(std::ostream& out) {
+  out << "usage: isphbs_bench --steps N --particles P [--threads T] [--warmup W] [--dt S]\n"
+         "                    [--json FILE|-] [--case FILE] [--seed-walls]\n"
+         "       isphbs_bench [google benchmark options]   (micro-benchmarks)\n"
+         "Run with OMP_WAIT_POLICY=passive on shared cores.\n";
+}
+
+Options parse(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view a = argv[i];
+    if (a == "-h" || a == "--help") {
+      usage(std::cout);
+      std::exit(0);
+    }
+    if (a == "--seed-walls") {
+      o.seed_walls = true;
+      continue;
+    }
+    if (i + 1 >= argc) throw std::invalid_argument("missing value after " + std::string(a));
+    const char* v = argv[++i];
+    if (a == "--steps") o.steps = std::stol(v);
+    else if (a == "--particles") o.particles = std::stol(v);
+    else if (a == "--threads") o.threads = std::stoi(v);
+    else if (a == "--warmup") o.warmup = std::stol(v);
+    else if (a == "--dt") o.dt = std::stod(v);
+    else if (a == "--json") o.json = v;
+    else if (a == "--case") o.case_file = v;
+    else throw std::invalid_argument("unknown option " + std::string(a));
+  }
+  if (o.steps < 1 || o.particles < 100 || o.threads < 0 || o.warmup < 0 || !(o.dt > 0.0))
+    throw std::invalid_argument("need --steps >= 1, --particles >= 100, --threads >= 0, --warmup >= 0, --dt > 0");
+  return o;
+}
+
+/// Peak resident set size (VmHWM of /proc/self/status) in bytes, 0 if unavailable.
+double peak_rss_bytes() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line))
+    if (line.rfind("VmHWM:", 0) == 0) return 1024.0 * std::strtod(line.c_str() + 6, nullptr);  // "kB"
+  return 0.0;
+}
+
+/// User + system CPU seconds of the whole process (all threads).
+double cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+/// The 1-minute load average, to judge whether other work shared the cores.
+double load_average() {
+  std::ifstream in("/proc/loadavg");
+  double l = -1.0;
+  in >> l;
+  return l;
+}
+
+PhaseTimes minus(const PhaseTimes& a, const PhaseTimes& b) {
+  return {a.neighbours - b.neighbours, a.operators - b.operators, a.ppe_assembly - b.ppe_assembly,
+          a.ppe_solve - b.ppe_solve, a.rest - b.rest};
+}
+
+}  // namespace
+
+bool wants_step_timing(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i)
+    if (!std::strcmp(argv[i], "--steps") || !std::strcmp(argv[i], "--particles")) return true;
+  return false;
+}
+
+int run_step_timing(int argc, char** argv) {
+  Options o;
+  try {
+    o = parse(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "isphbs_bench: " << e.what() << '\n';
+    usage(std::cerr);
+    return 2;
+  }
+  if (o.threads > 0) omp_set_num_threads(o.threads);
+  const int threads = omp_get_max_threads();
+
+  const auto setup0 = std::chrono::steady_clock::now();
+  const FluidParameters params = still_water_parameters(0.01, o.case_file);
+  StillTank tank = make_still_tank(static_cast<std::size_t>(o.particles), params, o.seed_walls);
+  ParticleSet& ps = tank.particles;
+  IsphStep step(params);
+  const auto warm0 = std::chrono::steady_clock::now();
+  bool ok = true;
+  std::vector<int> warmup_iterations;  // the first steps start from P = 0 on the walls
+  for (long s = 0; s < o.warmup; ++s) {
+    const StepReport r = step.advance(ps, o.dt);
+    ok = ok && r.finite;
+    warmup_iterations.push_back(r.solve.iterations);
+  }
+  const double setup_seconds = std::chrono::duration<double>(warm0 - setup0).count();
+  const double warmup_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - warm0).count();
+
+  const PhaseTimes before = step.times();
+  long iterations = 0, fallbacks = 0, unconverged = 0;
+  double max_speed = 0.0;
+  const double load_before = load_average();
+  const double cpu0 = cpu_seconds();
+  const auto t0 = std::chrono::steady_clock::now();
+  for (long s = 0; s < o.steps; ++s) {
+    const StepReport r = step.advance(ps, o.dt);
+    iterations += r.solve.iterations;
+    fallbacks += r.direct_fallback;
+    unconverged += !r.solve.converged;
+    max_speed = std::max(max_speed, r.max_speed);
+    ok = ok && r.finite;
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double cpu = cpu_seconds() - cpu0;
+  const PhaseTimes t = minus(step.times(), before);
+
+  const double total = static_cast<double>(tank.total());
+  const double particle_steps = total * static_cast<double>(o.steps);
+  const double us = 1e6 / particle_steps;  // seconds → µs per particle-step
+  const double phase_total = t.total();
+  const double peak = peak_rss_bytes();
+
+  nlohmann::ordered_json j;
+  j["scene"] = tank.describe();
+  j["particles"] = {{"fluid", tank.fluid}, {"wall", tank.wall}, {"dummy", tank.dummy}, {"total", tank.total()}};
+  j["threads"] = threads;
+  j["steps"] = o.steps;
+  j["warmup_steps"] = o.warmup;
+  j["seed_walls"] = o.seed_walls;
+  j["dt"] = o.dt;
+  j["setup_seconds"] = setup_seconds;
+  j["warmup_seconds"] = warmup_seconds;
+  j["warmup_ppe_iterations"] = warmup_iterations;
+  j["wall_seconds"] = wall;
+  // CPU seconds / (wall × threads) well below 1 with a load above the thread count: the
+  // cores were shared and the timings are pessimistic.
+  j["cpu_seconds"] = cpu;
+  j["load_average_before"] = load_before;
+  j["load_average_after"] = load_average();
+  // Per particle-step over all particles (fluid + wall + dummy); the fluid-only figure beside it.
+  j["us_per_particle_step"] = {{"total", wall * us},
+                               {"neighbours", t.neighbours * us},
+                               {"operators", t.operators * us},
+                               {"ppe_assembly", t.ppe_assembly * us},
+                               {"ppe_solve", t.ppe_solve * us},
+                               {"rest", t.rest * us}};
+  // CPU time per particle-step (all threads): ≈ the wall figure × threads when the cores
+  // were not shared; a lower bound of threads × uncontended wall time when they were.
+  j["cpu_us_per_particle_step"] = cpu * us;
+  j["us_per_fluid_particle_step"] = wall * 1e6 / (static_cast<double>(tank.fluid) * static_cast<double>(o.steps));
+  j["share"] = {{"neighbours", t.neighbours / phase_total},
+                {"operators", t.operators / phase_total},
+                {"ppe_assembly", t.ppe_assembly / phase_total},
+                {"ppe_solve", t.ppe_solve / phase_total},
+                {"rest", t.rest / phase_total}};
+  j["ppe_iterations_mean"] = static_cast<double>(iterations) / static_cast<double>(o.steps);
+  j["ppe_unconverged_steps"] = unconverged;
+  j["ppe_direct_fallbacks"] = fallbacks;
+  j["max_speed"] = max_speed;
+  j["finite"] = ok;
+  j["peak_memory_bytes"] = peak;
+  j["peak_memory_bytes_per_particle"] = peak / total;
+
+  if (o.json == "-") {
+    std::cout << j.dump(2) << '\n';
+  } else {
+    std::printf("%s\n", tank.describe().c_str());
+    std::printf("threads %d, %ld steps of dt = %g s after %ld warm-up steps, %.3f s wall, %.3f s CPU (load %.2f)\n",
+                threads, o.steps, o.dt, o.warmup, wall, cpu, load_before);
+    std::printf("setup %.2f s, warm-up %.2f s (PPE iterations:", setup_seconds, warmup_seconds);
+    for (int it : warmup_iterations) std::printf(" %d", it);
+    std::printf(")\n");
+    std::printf("us per particle-step: %.4f total (%.4f per fluid particle-step; CPU %.4f)\n", wall * us,
+                j["us_per_fluid_particle_step"].get<double>(), cpu * us);
+    const std::pair<const char*, double> phases[] = {{"neighbours", t.neighbours},
+                                                     {"operators", t.operators},
+                                                     {"ppe_assembly", t.ppe_assembly},
+                                                     {"ppe_solve", t.ppe_solve},
+                                                     {"rest", t.rest}};
+    for (const auto& [name, sec] : phases)
+      std::printf("  %-13s %8.4f us  %5.1f %%\n", name, sec * us, 100.0 * sec / phase_total);
+    std::printf("PPE iterations per step: %.2f (unconverged %ld, direct fallbacks %ld); max |u| %.3g m/s%s\n",
+                j["ppe_iterations_mean"].get<double>(), unconverged, fallbacks, max_speed, ok ? "" : "  NON-FINITE");
+    std::printf("peak memory (VmHWM): %.1f MB, %.0f bytes per particle\n", peak / 1048576.0, peak / total);
+    if (!o.json.empty()) {
+      std::ofstream out(o.json);
+      out << j.dump(2) << '\n';
+      if (!out) {
+        std::cerr << "isphbs_bench: cannot write " << o.json << '\n';
+        return 1;
+      }
+    }
+  }
+  return ok ? 0 : 1;
+}
+
+}  // namespace isphbs::bench
