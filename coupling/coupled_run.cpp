@@ -308,6 +308,8 @@ RunOutcome run_case(const LoadedCase& loaded, Scene scene, const RunOptions& opt
     refs.push_back(j);
   }
   s["references"] = refs;
+  s["warnings"] = scene.warnings;
+  s["coupling_scheme_used"] = scene.bodies.empty() ? "none" : "explicit";
   {
     std::ofstream f(dir / "summary.json.tmp");
     f << s.dump(2) << '\n';

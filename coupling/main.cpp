@@ -59,6 +59,7 @@ int main(int argc, char** argv) {
     }
     const isphbs::LoadedCase loaded = isphbs::load_case(case_file, overrides);
     isphbs::Scene scene = isphbs::build_scene(loaded);
+    for (const std::string& w : scene.warnings) std::fprintf(stderr, "isphbs: warning: %s\n", w.c_str());
     if (check->parsed()) {
       std::printf("%s: valid case '%s'\n", case_file.c_str(), loaded.config.name.c_str());
       for (const std::string& line : scene.description) std::printf("  %s\n", line.c_str());

@@ -29,6 +29,8 @@ struct Scene {
   Vec2 domain_min = Vec2::Zero(), domain_max = Vec2::Zero();  ///< particles beyond are lost
   /// One line per thing built, for `isphbs check` and the log.
   std::vector<std::string> description;
+  /// Settings the scene cannot honour in full; printed by `check` and `run`, kept in summary.json.
+  std::vector<std::string> warnings;
 };
 
 /// Throws CaseError (with the key path and line) for geometry that cannot be built:

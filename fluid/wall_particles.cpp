@@ -74,11 +74,14 @@ std::size_t add_wall_particles(ParticleSet& ps, const WallSpec& wall, double dx,
     Vec2 n0 = seg_normal[s];
     double area0 = 0.5 * spacing[s];
     if (has_prev) {
+      // A vertex stands for half of each adjacent gap: its area vector is the sum of the two
+      // halves, so that Σ P ΔS n of a load is exact at corners (a bisector normal with the
+      // full length would over-count a 90° corner by √2).
       const std::size_t prev = (s + segments - 1) % segments;
-      const Vec2 bis = seg_normal[prev] + seg_normal[s];
-      if (bis.norm() < 1e-9) throw std::invalid_argument("a wall folds back on itself");
-      n0 = bis.normalized();
-      area0 += 0.5 * spacing[prev];
+      const Vec2 area_vector = 0.5 * spacing[prev] * seg_normal[prev] + 0.5 * spacing[s] * seg_normal[s];
+      if (area_vector.norm() < 1e-9 * spacing[s]) throw std::invalid_argument("a wall folds back on itself");
+      n0 = area_vector.normalized();
+      area0 = area_vector.norm();
     }
     add_wall(a, n0, area0);
     for (int k = 1; k < gaps[s]; ++k) add_wall(a + (b - a) * (double(k) / gaps[s]), seg_normal[s], spacing[s]);

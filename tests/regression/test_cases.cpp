@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -60,6 +61,32 @@ TEST(StillWater, SlopingFloorStaysHydrostaticFor3s) {
 
 TEST(StillWater, SteppedFloorStaysHydrostaticFor3s) {
   expect_still(run_case("cases/still_water_step/still_water_step.yaml", "still_water_step"), 0.4);
+}
+
+/// A fixed box at mid-depth (issue #3, first test): buoyancy = displaced weight ρgA within
+/// 0.5 %, and no moment on the symmetric shape (below 10⁻⁴ ρgA × width). The loads (21) sum
+/// the wall pressures of eq. (16), which are exact for the hydrostatic field, so what is
+/// left is the solver tolerance.
+TEST(Loads, SubmergedFixedBoxFeelsItsDisplacedWeight) {
+  const std::string dir = std::string(ISPHBS_RUN_DIR) + "/submerged_fixed_box";
+  const json s = run_case("cases/submerged_fixed_box/submerged_fixed_box.yaml", "submerged_fixed_box");
+  ASSERT_EQ(s["status"], "ok");
+  std::ifstream f(dir + "/bodies.csv");
+  std::string line, last;
+  while (std::getline(f, line)) if (!line.empty()) last = line;
+  // time,body,x,y,angle,vx,vy,omega,fx,fy,mz,coupling_iterations
+  std::vector<double> v;
+  std::size_t start = 0;
+  for (int k = 0; k < 12; ++k) {
+    const std::size_t end = last.find(',', start);
+    const std::string cell = last.substr(start, end - start);
+    v.push_back(k == 1 ? 0.0 : std::stod(cell));
+    start = end + 1;
+  }
+  const double buoyancy = 1000.0 * 9.81 * 0.2 * 0.1;
+  EXPECT_NEAR(v[9], buoyancy, 5e-3 * buoyancy);
+  EXPECT_LT(std::abs(v[8]), 1e-4 * buoyancy);
+  EXPECT_LT(std::abs(v[10]), 1e-4 * buoyancy * 0.2);
 }
 
 /// Dam break at a/dx = 40 against the converged interFoam solution (references.md §3):
