@@ -176,6 +176,9 @@ Scene build_scene(const LoadedCase& loaded) {
     // ∇P = ρg seeds the free-surface normal of the first step (eq. 15).
     ps.pressure_gradient[i] = c.fluid.density * c.fluid.gravity;
   }
+  // Walls and dummies start hydrostatic too, so that the first solve is a warm start.
+  for (std::size_t i = 0; i < fluid_before; ++i)
+    ps.pressure[i] = rho_g * std::max(0.0, scene.still_water_level - ps.position[i].y());
   said.push_back(format_count("fluid particles", ps.count(Kind::fluid)) + " in " +
                  format_count("blocks", c.fluid.blocks.size()) + ", dx = " + std::to_string(dx) + " m");
   said.push_back(format_count("wall", ps.count(Kind::wall) + ps.count(Kind::body_wall)) + " and " +

@@ -7,10 +7,7 @@
 namespace isphbs {
 namespace {
 
-struct Entry {
-  int column;
-  double value;
-};
+using Entry = PpeEntry;
 
 /// Collects one row: coefficients by particle, dummies folded into their wall column.
 class RowBuilder {
@@ -74,11 +71,14 @@ void assemble_ppe(const PpeInputs& in, const FluidParameters& p, double dt, PpeS
   const std::size_t rows = out.particle_of.size();
 
   // Upper bound per row: Laplacian neighbours + SFDI neighbours + the diagonal.
-  std::vector<int> bound(rows + 1, 0);
+  std::vector<int>& bound = out.bound;
+  bound.assign(rows + 1, 0);
   for (std::size_t r = 0; r < rows; ++r)
     bound[r + 1] = bound[r] + 2 * static_cast<int>(in.neighbours.of(static_cast<std::size_t>(out.particle_of[r])).size()) + 1;
-  std::vector<Entry> scratch(static_cast<std::size_t>(bound[rows]));
-  std::vector<int> row_size(rows, 0);
+  std::vector<Entry>& scratch = out.scratch;
+  if (scratch.size() < static_cast<std::size_t>(bound[rows])) scratch.resize(static_cast<std::size_t>(bound[rows]));
+  std::vector<int>& row_size = out.row_size;
+  row_size.assign(rows, 0);
   out.rhs.resize(static_cast<Eigen::Index>(rows));
   int dry = 0, singular = 0;
 

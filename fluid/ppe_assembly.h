@@ -30,6 +30,12 @@ struct PpeInputs {
   const NeighbourList& neighbours;
 };
 
+/// One coefficient of a row being built (column = unknown index).
+struct PpeEntry {
+  int column;
+  double value;
+};
+
 struct PpeSystem {
   SparseMatrixR matrix;
   Eigen::VectorXd rhs;
@@ -37,6 +43,10 @@ struct PpeSystem {
   std::vector<int> particle_of;  ///< row → particle
   int dry_walls = 0;             ///< wall particles out of contact with the fluid (P = 0)
   int singular_rows = 0;         ///< SFDI fallbacks (guarded M, method.md §2)
+  // Work space kept across steps: reallocating tens of MB per step costs more than the
+  // assembly itself (fresh pages from the kernel every time).
+  std::vector<PpeEntry> scratch;
+  std::vector<int> bound, row_size;
 };
 
 /// Whether particle j takes part in the SFDI stencil of particle i (method.md §4):

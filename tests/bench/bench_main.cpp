@@ -97,7 +97,7 @@ void BM_IsphAdvance(benchmark::State& state) {
 
 BENCHMARK(BM_NeighbourSearch)->Arg(20000)->Arg(80000)->Arg(320000)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_IsphAdvance)->Arg(20000)->Arg(80000)->Arg(320000)->UseRealTime()->Unit(benchmark::kMillisecond)
-    ->MinTime(1.0);
+    ->MinTime(2.0);
 
 }  // namespace
 }  // namespace isphbs::bench

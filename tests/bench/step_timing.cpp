@@ -92,6 +92,14 @@ double load_average() {
   return l;
 }
 
+/// Resets VmHWM to the current RSS (Linux ≥ 4.0: "5" > /proc/self/clear_refs).
+bool reset_peak_rss() {
+  std::ofstream out("/proc/self/clear_refs");
+  out << "5";
+  out.flush();
+  return static_cast<bool>(out);
+}
+
 PhaseTimes minus(const PhaseTimes& a, const PhaseTimes& b) {
   return {a.neighbours - b.neighbours, a.operators - b.operators, a.ppe_assembly - b.ppe_assembly,
           a.ppe_solve - b.ppe_solve, a.rest - b.rest};
@@ -133,6 +141,11 @@ int run_step_timing(int argc, char** argv) {
   const double setup_seconds = std::chrono::duration<double>(warm0 - setup0).count();
   const double warmup_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - warm0).count();
 
+  // The peak so far includes the cold start (the first solve may fall back to UMFPACK);
+  // reset it to see the steady-state peak of the timed steps separately.
+  const double peak_warmup = peak_rss_bytes();
+  const bool peak_reset = reset_peak_rss();
+
   const PhaseTimes before = step.times();
   long iterations = 0, fallbacks = 0, unconverged = 0;
   double max_speed = 0.0;
@@ -155,7 +168,8 @@ int run_step_timing(int argc, char** argv) {
   const double particle_steps = total * static_cast<double>(o.steps);
   const double us = 1e6 / particle_steps;  // seconds → µs per particle-step
   const double phase_total = t.total();
-  const double peak = peak_rss_bytes();
+  const double peak_timed = peak_rss_bytes();
+  const double peak = std::max(peak_warmup, peak_timed);
 
   nlohmann::ordered_json j;
   j["scene"] = tank.describe();
@@ -197,6 +211,8 @@ int run_step_timing(int argc, char** argv) {
   j["finite"] = ok;
   j["peak_memory_bytes"] = peak;
   j["peak_memory_bytes_per_particle"] = peak / total;
+  // VmHWM over the timed steps only (null if it could not be reset).
+  j["peak_memory_timed_bytes_per_particle"] = peak_reset ? nlohmann::ordered_json(peak_timed / total) : nullptr;
 
   if (o.json == "-") {
     std::cout << j.dump(2) << '\n';
@@ -218,7 +234,9 @@ int run_step_timing(int argc, char** argv) {
       std::printf("  %-13s %8.4f us  %5.1f %%\n", name, sec * us, 100.0 * sec / phase_total);
     std::printf("PPE iterations per step: %.2f (unconverged %ld, direct fallbacks %ld); max |u| %.3g m/s%s\n",
                 j["ppe_iterations_mean"].get<double>(), unconverged, fallbacks, max_speed, ok ? "" : "  NON-FINITE");
-    std::printf("peak memory (VmHWM): %.1f MB, %.0f bytes per particle\n", peak / 1048576.0, peak / total);
+    std::printf("peak memory (VmHWM): %.1f MB, %.0f bytes per particle", peak / 1048576.0, peak / total);
+    if (peak_reset) std::printf("; timed steps only: %.1f MB, %.0f bytes per particle", peak_timed / 1048576.0, peak_timed / total);
+    std::printf("\n");
     if (!o.json.empty()) {
       std::ofstream out(o.json);
       out << j.dump(2) << '\n';
