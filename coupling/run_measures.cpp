@@ -38,25 +38,23 @@ double pressure_at(const ParticleSet& ps, const Vec2& point, const FluidParamete
   return sw > 0.0 ? swp / sw : std::numeric_limits<double>::quiet_NaN();
 }
 
-double front_position(const ParticleSet& ps, double dx) {
-  double y_min = std::numeric_limits<double>::infinity();
+namespace {
+/// The fluid's reach along `along` among the particles within 1.5 dx of its lowest extent
+/// along `across`, plus dx/2: the front (along x, across y) and the column (along y, across x).
+double fluid_extent(const ParticleSet& ps, double dx, int along, int across) {
+  double low = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < ps.size(); ++i)
-    if (is_fluid(ps.kind[i])) y_min = std::min(y_min, ps.position[i].y());
-  double front = -std::numeric_limits<double>::infinity();
+    if (is_fluid(ps.kind[i])) low = std::min(low, ps.position[i][across]);
+  double reach = -std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < ps.size(); ++i)
-    if (is_fluid(ps.kind[i]) && ps.position[i].y() < y_min + 1.5 * dx) front = std::max(front, ps.position[i].x());
-  return front + 0.5 * dx;
+    if (is_fluid(ps.kind[i]) && ps.position[i][across] < low + 1.5 * dx) reach = std::max(reach, ps.position[i][along]);
+  return reach + 0.5 * dx;
 }
+}  // namespace
 
-double column_height(const ParticleSet& ps, double dx) {
-  double x_min = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < ps.size(); ++i)
-    if (is_fluid(ps.kind[i])) x_min = std::min(x_min, ps.position[i].x());
-  double top = -std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < ps.size(); ++i)
-    if (is_fluid(ps.kind[i]) && ps.position[i].x() < x_min + 1.5 * dx) top = std::max(top, ps.position[i].y());
-  return top + 0.5 * dx;
-}
+double front_position(const ParticleSet& ps, double dx) { return fluid_extent(ps, dx, 0, 1); }
+
+double column_height(const ParticleSet& ps, double dx) { return fluid_extent(ps, dx, 1, 0); }
 
 double fluid_area(const ParticleSet& ps, const FluidParameters& fluid, double sigma0) {
   CellGrid grid;
