@@ -120,14 +120,28 @@ fi
 
 TABLE=$OUT_ROOT/validation_table.md
 {
-echo "Validation sweep $(date '+%Y-%m-%d %H:%M'), isphbs $VERSION (binary built $BUILT),"
+echo "Validation sweep $(date '+%Y-%m-%d %H:%M'), $VERSION (binary built $BUILT),"
 echo "$THREADS threads, timeout $RUN_TIMEOUT s per run. Errors are relative, as in summary.json."
 echo
 "$PYTHON" - "$MANIFEST" "$RUN_TIMEOUT" <<'EOF'
 import csv, json, os, sys
 
+try:
+    import h5py
+except ImportError:
+    h5py = None
+
 manifest, timeout = sys.argv[1], sys.argv[2]
 rows = list(csv.DictReader(open(manifest), delimiter="\t"))
+
+
+def last_snapshot_time(run_dir):
+    """Time of the last snapshot a killed run left, or None."""
+    try:
+        with h5py.File(os.path.join(run_dir, "particles.h5"), "r", locking=False) as f:
+            return max(float(g.attrs["time"]) for g in f["snapshots"].values())
+    except Exception:
+        return None
 
 
 def cell(x):
@@ -144,7 +158,9 @@ for r in rows:
     if s is None:
         status = (f"killed after {timeout} s timeout" if rc in ("124", "137")
                   else f"exit code {rc}, no summary.json")
-        cells = [r["case"], r["dx"], "–", "–", f"– / {r['end']}",
+        t_last = last_snapshot_time(r["dir"]) if h5py else None
+        reached = f"≥ {t_last:.3g} (last snapshot)" if t_last is not None else "–"
+        cells = [r["case"], r["dx"], "–", "–", f"{reached} / {r['end']}",
                  r["seconds"] or "–", "–", "–", status, "–"]
     else:
         p = s.get("particles", {})

@@ -74,7 +74,7 @@ class Run:
         self.dx = float(fluid.get("dx", np.nan))
         self.rho = float(fluid.get("density", 1000.0))
         self.g = -float(fluid.get("gravity", [0.0, -9.81])[1])
-        self.status = self.summary.get("status", "no summary.json (killed or timed out?)")
+        self.status = self.summary.get("status", "no summary.json: killed?")
         self.has_particles = os.path.exists(os.path.join(self.path, "particles.h5"))
 
     @property
@@ -134,7 +134,7 @@ def save(fig, path):
     colour), lowering the resolution until the file is below MAX_PNG_BYTES."""
     for dpi in (DPI, 75, 60, 50):
         buf = io.BytesIO()
-        fig.savefig(buf, dpi=dpi, format="png")
+        fig.savefig(buf, dpi=dpi, format="png", bbox_inches="tight", pad_inches=0.08)
         buf.seek(0)
         try:
             from PIL import Image
@@ -156,7 +156,7 @@ def marker_size(ax, dx, fill=0.9):
     bbox = ax.get_window_extent()
     x0, x1 = ax.get_xlim()
     pts_per_m = bbox.width / abs(x1 - x0) * 72.0 / ax.figure.dpi
-    return max((fill * dx * pts_per_m) ** 2, 0.05)
+    return max((fill * dx * pts_per_m) ** 2, 0.8)  # below ~1 pt antialiasing fades them
 
 
 def colours(n):
@@ -474,8 +474,8 @@ def main():
     ap.add_argument("runs", nargs="+", help="run directories")
     ap.add_argument("--out", default=os.path.join(REPO, "docs", "img"),
                     help="directory of the PNGs (default docs/img)")
-    ap.add_argument("--dam-times", default="0.06,0.12,0.2",
-                    help="snapshot times of the dam-break figure, s (default 0.06,0.12,0.2)")
+    ap.add_argument("--dam-times", default="0.05,0.1,0.15",
+                    help="snapshot times of the dam-break figure, s (default 0.05,0.1,0.15)")
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
 
