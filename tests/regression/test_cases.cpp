@@ -8,6 +8,8 @@
 #include <fstream>
 #include <string>
 #include <vector>
+#include <iterator>
+#include <sys/wait.h>
 
 #include <nlohmann/json.hpp>
 
@@ -115,6 +117,37 @@ TEST(StandingWave, DISABLED_PeriodMatchesLinearTheory) {
   const json s = run_case("cases/standing_wave/standing_wave.yaml", "standing_wave");
   ASSERT_EQ(s["status"], "ok");
   EXPECT_LT(reference(s, "period_vs_linear_theory")["error"].get<double>(), 0.015);
+}
+
+/// Bad input through the command line, as a user meets it: exit code 2, one message on
+/// stderr naming the file and the key path (and the line where the file has one), and no
+/// run directory claiming success.
+TEST(BadInput, CommandLineRefusesWithKeyPathAndExitCode2) {
+  const std::filesystem::path dir = std::filesystem::path(ISPHBS_RUN_DIR) / "bad_input";
+  std::filesystem::create_directories(dir);
+  const std::string case_file = std::string(ISPHBS_SOURCE_DIR) + "/cases/still_water/still_water.yaml";
+  struct Probe { std::string args, expect; };
+  const std::vector<Probe> probes{
+      {"run /nonexistent/case.yaml", "case file does not exist"},
+      {"check " + case_file + " --set fluid.dx=-0.01", "fluid.dx: must be > 0"},
+      {"check " + case_file + " --set fluid.dxx=0.01", "did you mean 'dx'"},
+      {"check " + case_file + " --set time.end=nan", "time.end"},
+      {"run " + case_file + " --set 'moorings=[{name: m, body: nobody, fairlead: [0, 0], anchor: [0, 0], length: 1, stiffness: 1}]'",
+       "moorings.0.body"},
+  };
+  for (std::size_t k = 0; k < probes.size(); ++k) {
+    const auto err = dir / ("stderr_" + std::to_string(k) + ".txt");
+    const auto out = dir / ("run_" + std::to_string(k));
+    const bool is_run = probes[k].args.starts_with("run");
+    const std::string cmd = std::string(ISPHBS_BINARY) + " " + probes[k].args + (is_run ? " --out " + out.string() : "") +
+                            " 2> " + err.string();
+    const int rc = std::system(cmd.c_str());
+    EXPECT_TRUE(WIFEXITED(rc) && WEXITSTATUS(rc) == 2) << cmd << " returned " << rc;
+    std::ifstream f(err);
+    const std::string message((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    EXPECT_NE(message.find(probes[k].expect), std::string::npos) << cmd << "\n" << message;
+    EXPECT_FALSE(std::filesystem::exists(out / "summary.json")) << cmd;
+  }
 }
 
 }  // namespace
