@@ -55,13 +55,17 @@ std::string format_time(double s) {
 
 /// Removes fluid particles outside the domain; returns how many.
 long remove_escaped(ParticleSet& ps, const Vec2& lo, const Vec2& hi) {
+  const auto escaped = [&](std::size_t i) {
+    const Vec2& x = ps.position[i];
+    return is_fluid(ps.kind[i]) && (x.x() < lo.x() || x.y() < lo.y() || x.x() > hi.x() || x.y() > hi.y());
+  };
+  bool any = false;  // the common case: nothing left, nothing to allocate
+  for (std::size_t i = 0; i < ps.size() && !any; ++i) any = escaped(i);
+  if (!any) return 0;
   std::vector<std::size_t> keep;
   keep.reserve(ps.size());
-  for (std::size_t i = 0; i < ps.size(); ++i) {
-    const Vec2& x = ps.position[i];
-    const bool out = is_fluid(ps.kind[i]) && (x.x() < lo.x() || x.y() < lo.y() || x.x() > hi.x() || x.y() > hi.y());
-    if (!out) keep.push_back(i);
-  }
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (!escaped(i)) keep.push_back(i);
   const long removed = static_cast<long>(ps.size() - keep.size());
   if (removed > 0) ps.reorder(keep);
   return removed;
