@@ -201,13 +201,16 @@ void IsphStep::solve_pressure(ParticleSet& ps, double dt, StepReport& report) {
   const bool relax = params_.density_relaxation > 0.0;
   divergence_.assign(n, 0.0);
   density_ratio_.assign(relax ? n : 0, 1.0);
+  correction_.resize(n);
   auto t0 = Clock::now();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    if (!is_fluid(ps.kind[i]) || ps.free_surface[i]) continue;
+    if (!is_fluid(ps.kind[i])) continue;
     const auto nbrs = neighbours_.of(i);
     const auto active = [&](int j) { return active_[static_cast<std::size_t>(j)] != 0; };
-    const Mat2 L = kernel_gradient_correction(x[i], x, nbrs, params_.kernel, volume, active);
+    // Lᵢ at r* serves both ∇·u* here and ∇P in correct(): same positions, same stencil.
+    const Mat2& L = correction_[i] = kernel_gradient_correction(x[i], x, nbrs, params_.kernel, volume, active);
+    if (ps.free_surface[i]) continue;
     divergence_[i] = corrected_divergence(i, x, nbrs, params_.kernel, volume, L, active,
                                           [&](std::size_t j) { return u_star_[j]; });
     if (relax) {
@@ -273,7 +276,7 @@ void IsphStep::correct(ParticleSet& ps, double dt, StepReport& report) {
   for (std::size_t i = 0; i < n; ++i) {
     if (!is_fluid(ps.kind[i])) continue;
     // Eq. (4): uⁿ⁺¹ = u* − (Δt/ρ)∇Pⁿ⁺¹ with the corrected SPH gradient (8b) at r*.
-    const Vec2 grad_p = corrected_gradient(i, x, neighbours_.of(i), params_.kernel, params_.volume(), active,
+    const Vec2 grad_p = corrected_gradient(i, x, neighbours_.of(i), params_.kernel, params_.volume(), correction_[i], active,
                                            [&](std::size_t j) { return ps.pressure[j]; });
     const Vec2 u_new = u_star_[i] - (dt / params_.density) * grad_p;
     ps.pressure_gradient[i] = grad_p;

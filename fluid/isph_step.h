@@ -70,6 +70,7 @@ class IsphStep {
   std::vector<Vec2> x_star_, u_star_, surface_normal_, grad_c_, wall_gradient_;
   std::vector<double> divergence_, density_ratio_;
   std::vector<SfdiMoment> moment_;
+  std::vector<Mat2> correction_;  ///< Lᵢ of eq. (8) at r*, fluid particles
   std::vector<std::uint8_t> active_;
   PpeSystem ppe_;
   Eigen::VectorXd solution_;

@@ -52,8 +52,7 @@ double corrected_divergence(std::size_t i, std::span<const Vec2> x, std::span<co
 /// 1/r²-weighted SFDI fit that a close pair dominates).
 template <class Use, class Field>
 Vec2 corrected_gradient(std::size_t i, std::span<const Vec2> x, std::span<const int> nbrs, const Kernel& kernel,
-                        double volume, Use&& use, Field&& f) {
-  const Mat2 L = kernel_gradient_correction(x[i], x, nbrs, kernel, volume, use);
+                        double volume, const Mat2& L, Use&& use, Field&& f) {
   Vec2 g = Vec2::Zero();
   const double fi = f(i);
   for (int j : nbrs) {
