@@ -129,6 +129,15 @@ def walls_of(case):
     return [np.array(w["polyline"], dtype=float) for w in case.get("walls", []) if "polyline" in w]
 
 
+
+def wall_extent(case, shown, fallback_y=1.0):
+    """x and y of every wall vertex (a unit box when the case has no walls) and a plot
+    margin of 4 dx of the coarsest run shown."""
+    walls = walls_of(case)
+    xs = np.concatenate([w[:, 0] for w in walls]) if walls else np.array([0.0, 1.0])
+    ys = np.concatenate([w[:, 1] for w in walls]) if walls else np.array([0.0, fallback_y])
+    return xs, ys, 4 * max(r.dx for r in shown)
+
 def save(fig, path):
     """Save at DPI as a 256-colour palette PNG (particle scatters compress badly in full
     colour), lowering the resolution until the file is below MAX_PNG_BYTES."""
@@ -214,10 +223,7 @@ def plot_still_water(name, runs, out):
     shown = [r for r in runs if r.has_particles]
     if not shown:
         return
-    walls = walls_of(runs[0].case)
-    xs = np.concatenate([w[:, 0] for w in walls]) if walls else np.array([0.0, 1.0])
-    ys = np.concatenate([w[:, 1] for w in walls]) if walls else np.array([0.0, d])
-    pad = 4 * max(r.dx for r in shown)
+    xs, ys, pad = wall_extent(runs[0].case, shown, fallback_y=d)
     xlim = (xs.min() - pad, xs.max() + pad)
     ylim = (ys.min() - pad, d + 2 * pad)
     aspect = (ylim[1] - ylim[0]) / (xlim[1] - xlim[0])
@@ -334,9 +340,7 @@ def plot_dam_break(name, runs, out, snap_times):
     if not shown:
         return
     walls = walls_of(runs[0].case)
-    xs = np.concatenate([w[:, 0] for w in walls])
-    ys = np.concatenate([w[:, 1] for w in walls])
-    pad = 4 * max(r.dx for r in shown)
+    xs, ys, pad = wall_extent(runs[0].case, shown)
     xlim, ylim = (xs.min() - pad, xs.max() + pad), (ys.min() - pad, 0.35)
     fig, axes = plt.subplots(len(shown), len(snap_times),
                              figsize=(3.6 * len(snap_times) + 1.2, 0.5 + 2.3 * len(shown)),
