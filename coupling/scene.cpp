@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <numbers>
 #include <optional>
 #include <sstream>
 
@@ -128,14 +129,20 @@ void build_moorings_and_joints(const LoadedCase& loaded, Scene& scene,
 }
 
 /// The y of the floor beneath x: the first point below the still-water level that lies
-/// behind a wall, searched in steps of dx/8; nullopt when none within 10 depths.
+/// behind a wall, searched in steps of dx/8 (coarser when that would take more than
+/// max_floor_samples: a depth of many thousand dx); nullopt when none within 10 depths.
 std::optional<double> floor_below(double x, double from_y, double depth, double dx,
                                   const std::function<double(const Vec2&)>& wall_distance) {
-  const double step = dx / 8.0;
-  for (double y = from_y; y > from_y - 10.0 * depth - dx; y -= step)
-    if (wall_distance(Vec2(x, y)) < 0.0) {
+  constexpr double max_floor_samples = 1.0e5;
+  const double reach = 10.0 * depth + dx;
+  if (!std::isfinite(reach)) return std::nullopt;
+  const double step = std::max(dx / 8.0, reach / max_floor_samples);
+  // Counted, not accumulated: y -= step would stall once step is below y's resolution.
+  const auto samples = static_cast<long>(std::ceil(reach / step));
+  for (long k = 0; k < samples; ++k)
+    if (const double y = from_y - static_cast<double>(k) * step; wall_distance(Vec2(x, y)) < 0.0) {
       double lo = y, hi = y + step;  // bisect to where the distance changes sign
-      for (int k = 0; k < 40; ++k) {
+      for (int halving = 0; halving < 40; ++halving) {
         const double mid = 0.5 * (lo + hi);
         (wall_distance(Vec2(x, mid)) < 0.0 ? lo : hi) = mid;
       }
@@ -189,11 +196,64 @@ FluidParameters fluid_parameters(const CaseConfig& c) {
   return p;
 }
 
+ParticleEstimate estimated_particles(const CaseConfig& c) {
+  const double dx = c.fluid.dx;
+  const double layers = dummy_layers_for(fluid_parameters(c).kernel.support(), dx);
+  // A line of length L: its wall particles and their dummy layers; each vertex may add a
+  // fan of layers² dummies at a corner.
+  const auto line = [&](double length, double vertices) {
+    return (length / dx + 2.0 * vertices) * (layers + 1.0) + vertices * layers * layers;
+  };
+  const auto perimeter = [](const std::vector<Vec2>& points, bool closed) {
+    double sum = 0.0;
+    for (std::size_t i = 0; i + 1 < points.size(); ++i) sum += (points[i + 1] - points[i]).norm();
+    if (closed && points.size() > 2) sum += (points.front() - points.back()).norm();
+    return sum;
+  };
+  ParticleEstimate e;
+  const auto count = [&e](double n, const std::string& key) {
+    e.total += n;
+    if (!(n <= e.largest_count)) {  // NaN cannot arise from validated input, but would count
+      e.largest_count = n;
+      e.largest_part = key;
+    }
+  };
+  for (const WallConfig& w : c.walls)
+    count(line(perimeter(w.polyline, false), static_cast<double>(w.polyline.size())), w.key_path);
+  for (const BodyConfig& b : c.bodies) {
+    const BodyShape& s = b.shape;
+    if (s.type == BodyShape::Type::box) count(line(2.0 * (s.width + s.height), 4), b.key_path);
+    else if (s.type == BodyShape::Type::circle)
+      count(line(2.0 * std::numbers::pi * s.radius, std::max(12.0, 2.0 * std::numbers::pi * s.radius / dx)),
+            b.key_path);
+    else count(line(perimeter(s.polygon, true), static_cast<double>(s.polygon.size())), b.key_path);
+  }
+  for (const FluidBlock& blk : c.fluid.blocks) {
+    Vec2 lo = blk.min, hi = blk.max;
+    if (blk.shape == FluidBlock::Shape::polygon) {
+      lo = hi = blk.polygon.front();
+      for (const Vec2& v : blk.polygon) { lo = lo.cwiseMin(v); hi = hi.cwiseMax(v); }
+    } else if (blk.surface) {
+      hi.y() += std::abs(blk.surface->amplitude);
+    }
+    count(((hi.x() - lo.x()) / dx + 1.0) * ((hi.y() - lo.y()) / dx + 1.0), blk.key_path);
+  }
+  if (const auto& m = c.waves.maker; m && m->type != "relaxation")
+    count(line(m->depth + std::max({3.0 * m->height, 0.25 * m->depth, 4.0 * dx}), 2), "waves.maker");
+  return e;
+}
+
 Scene build_scene(const LoadedCase& loaded) {
   const CaseConfig& c = loaded.config;
   Scene scene;
   scene.fluid = fluid_parameters(c);
   const double dx = c.fluid.dx;
+  // Before any particle is made: a dx far too fine for the geometry must not fill the memory.
+  if (const ParticleEstimate n = estimated_particles(c); !(n.total <= max_scene_particles))
+    throw loaded.error_at("fluid.dx", "dx = " + brief(dx) + " m would give about " + brief(n.total) +
+                                          " particles (" + brief(n.largest_count) + " of them from " +
+                                          n.largest_part + "), more than the " + brief(max_scene_particles) +
+                                          " a scene may hold: coarsen dx, or shrink " + n.largest_part);
   const int layers = dummy_layers_for(scene.fluid.kernel.support(), dx);
   ParticleSet& ps = scene.particles;
   std::vector<std::string>& said = scene.description;
@@ -283,7 +343,8 @@ Scene build_scene(const LoadedCase& loaded) {
       throw loaded.error_at("waves.maker.x", "the paddle at x = " + brief(m->x) +
                                                  " lies outside the tank or within dx/2 of a wall; the tank wall "
                                                  "behind the paddle must be at least dx behind it");
-    const auto snapped = [&](double y) { return std::round(y / (1e-3 * dx)) * (1e-3 * dx); };  // for messages
+    // For messages; + 0.0 turns a rounded -0 into 0.
+    const auto snapped = [&](double y) { return std::round(y / (1e-3 * dx)) * (1e-3 * dx) + 0.0; };
     const auto floor = floor_below(at_x, still_water_level, m->depth, dx, wall_distance);
     const double floor_expected = snapped(still_water_level - m->depth);
     if (!floor || std::abs(*floor - floor_expected) > dx)

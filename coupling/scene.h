@@ -48,8 +48,23 @@ struct Scene {
 
 /// Throws CaseError (with the key path and line) for geometry that cannot be built:
 /// bodies outside the tank or overlapping, blocks left empty by the walls, anchors and
-/// joints outside the tank, waves outside their theory or a maker that does not fit the tank.
+/// joints outside the tank, waves outside their theory or a maker that does not fit the
+/// tank, and scenes of more than max_scene_particles particles (checked before any is made).
 Scene build_scene(const LoadedCase& loaded);
+
+/// Most particles (fluid, walls, dummies) a scene may hold: beyond it the neighbour lists
+/// and the PPE matrix alone need tens of GB (docs/user-guide.md).
+constexpr double max_scene_particles = 2.0e7;
+
+/// An upper estimate of the particles build_scene would make, from the case alone (block
+/// areas, wall and body perimeters, the paddle), in double: cheap, and no overflow
+/// whatever the sizes and dx.
+struct ParticleEstimate {
+  double total = 0.0;
+  std::string largest_part;  ///< key path of the block, wall, body or maker that gives the most
+  double largest_count = 0.0;
+};
+ParticleEstimate estimated_particles(const CaseConfig& config);
 
 FluidParameters fluid_parameters(const CaseConfig& config);
 

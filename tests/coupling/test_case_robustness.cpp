@@ -1,0 +1,105 @@
+// Regression tests for what the fuzz target and the mutation test of the shipped cases
+// found (issue #6, docs/validation.md "Reliability"): inputs that hung `isphbs check`, or
+// were refused by an exception that named no key and no line. Each must now be refused
+// quickly with a CaseError at its key path and line.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <string>
+
+#include "coupling/case_reader.h"
+#include "coupling/scene.h"
+#include "tests/coupling/case_test_support.h"
+
+namespace isphbs {
+namespace {
+
+using namespace case_test;
+
+// A 1 m x 0.4 m tank, walls to y = 0.6 (line 8).
+const std::string kTank = R"(name: t
+time: {end: 0.1}
+fluid:
+  dx: 0.02
+  blocks:
+    - box: {min: [0, 0], max: [1, 0.4]}
+walls:
+  - polyline: [[0, 0.6], [0, 0], [1, 0], [1, 0.6]]
+)";
+
+// A piston flume 3 m long; the maker is line 10.
+const std::string kFlume = R"(name: f
+time: {end: 0.1}
+fluid:
+  dx: 0.02
+  blocks:
+    - box: {min: [-0.2, 0], max: [3, 0.4]}
+walls:
+  - polyline: [[-0.2, 0.8], [-0.2, 0], [3, 0], [3, 0.8]]
+waves:
+  maker: {type: piston, x: 0.0, height: 0.06, period: 1.2, depth: 0.4, ramp: 1.2}
+)";
+
+/// Passes when reading `yaml` with `set` and building its scene fails with a CaseError at
+/// `key_path`, line `line` (0: none, for a value given by --set), naming `text` — and
+/// does so within a second (these inputs used to hang or fill the memory).
+::testing::AssertionResult refused_quickly(const std::string& yaml, const std::vector<std::string>& set,
+                                           const std::string& key_path, int line, const std::string& text) {
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    const LoadedCase loaded = load_case_from_string(yaml, "case.yaml", set);
+    build_scene(loaded);
+  } catch (const CaseError& e) {
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const std::string what = e.what();
+    const std::string where = line > 0 ? "case.yaml:" + std::to_string(line) + ":" : "case.yaml: ";
+    if (e.key_path != key_path || e.line != line || what.rfind(where, 0) != 0 ||
+        what.find(key_path + ": ") == std::string::npos || what.find(text) == std::string::npos)
+      return ::testing::AssertionFailure() << "wrong error: " << what;
+    if (seconds > 1.0) return ::testing::AssertionFailure() << "refused, but after " << seconds << " s: " << what;
+    return ::testing::AssertionSuccess() << what;
+  }
+  return ::testing::AssertionFailure() << "the scene was built";
+}
+
+// ---- found by the mutation test: a dx far too fine filled the memory (dx = 1e-9 hung
+// `isphbs check` for minutes, making 1e9 wall particles), and so did absurd extents.
+
+TEST(CaseRobustness, DxFarTooFineIsRefusedBeforeAnyParticleIsMade) {
+  EXPECT_TRUE(refused_quickly(kTank, {"fluid.dx=1e-9"}, "fluid.dx", 4,
+                              "dx = 1e-09 m would give about 4e+17 particles (4e+17 of them from fluid.blocks.0), "
+                              "more than the 2e+07 a scene may hold"));
+}
+TEST(CaseRobustness, AnAbsurdlyLongWallIsRefusedNamingIt) {
+  std::string yaml = kTank;
+  yaml.replace(yaml.find("[1, 0.6]]"), 9, "[1, 1e300]]");
+  EXPECT_TRUE(refused_quickly(yaml, {}, "fluid.dx", 4, "of them from walls.0"));
+}
+TEST(CaseRobustness, ALargeButPossibleSceneIsStillBuilt) {
+  // 1 m x 0.4 m at dx = 2 mm: 1e5 fluid particles, far below the limit.
+  const LoadedCase loaded = load_case_from_string(kTank, "case.yaml", {"fluid.dx=0.002"});
+  EXPECT_LT(estimated_particles(loaded.config).total, 2e5);
+  EXPECT_GT(build_scene(loaded).particles.size(), 1e5);
+}
+TEST(CaseRobustness, TheEstimateBoundsWhatIsBuilt) {
+  for (const char* dx : {"fluid.dx=0.01", "fluid.dx=0.02", "fluid.dx=0.05"}) {
+    const LoadedCase loaded = load_case_from_string(kFlume, "case.yaml", {dx});
+    const double estimate = estimated_particles(loaded.config).total;
+    const double built = static_cast<double>(build_scene(loaded).particles.size());
+    EXPECT_GE(estimate, built) << dx;
+    EXPECT_LT(estimate, 2.0 * built) << dx;
+  }
+}
+
+// ---- found by the mutation test: the floor search below a wave maker marched in steps
+// of dx/8 over ten depths, so a huge depth never finished.
+
+TEST(CaseRobustness, RelaxationMakerOfAHugeDepthIsRefusedQuickly) {
+  std::string yaml = kFlume;
+  yaml.replace(yaml.find("type: piston, x: 0.0,"), 21, "type: relaxation, from: 0.5, to: 2.0,");
+  EXPECT_TRUE(refused_quickly(yaml, {"waves.maker.depth=1e8"}, "waves.maker.depth", 10,
+                              "puts the floor at y = -1e+08"));
+}
+
+}  // namespace
+}  // namespace isphbs
