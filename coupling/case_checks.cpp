@@ -52,6 +52,19 @@ void require_polygon(const std::vector<Vec2>& polygon, const std::string& path,
     throw document.error_at(path, "polygon " + *defect);
 }
 
+/// Runs that could not finish: more snapshots than any disk holds, or more steps than any
+/// machine takes (and, at end/dt_max near 1e16, steps too small to advance the clock).
+void check_time(const TimeConfig& time, const CaseDocument& document) {
+  constexpr double max_snapshots = 1.0e6, max_steps = 1.0e12;
+  if (const double n = time.end / time.output_interval; !(n <= max_snapshots))
+    throw document.error_at("time.output_interval",
+                            "end / output_interval = " + format_number(n) + " snapshots, more than " +
+                                format_number(max_snapshots) + ": write them less often");
+  if (const double n = time.end / time.dt_max; !(n <= max_steps))
+    throw document.error_at("time.dt_max", "end / dt_max = " + format_number(n) + " steps at least, more than " +
+                                               format_number(max_steps) + ": raise dt_max or shorten the run");
+}
+
 void check_fluid(const FluidConfig& fluid, const CaseDocument& document) {
   for (const FluidBlock& block : fluid.blocks) {
     if (block.shape == FluidBlock::Shape::polygon) {
@@ -159,21 +172,31 @@ void check_joints(const CaseConfig& config, const CaseDocument& document) {
 /// beyond Stokes second order (and so beyond linear theory too), is refused; milder
 /// departures are the scene's warnings.
 void check_wave_theory(const WaveMakerConfig& maker, double gravity, const CaseDocument& document) {
-  const bool paddle = maker.type != "relaxation";
-  WaveValidity v;
-  if (paddle) {
-    PaddleSettings s;
-    s.type = maker.type == "flap" ? PaddleType::flap : PaddleType::piston;
-    s.height = maker.height;
-    s.period = maker.period;
-    s.depth = maker.depth;
-    s.second_order = maker.theory == "second_order";
-    s.hinge_height = maker.hinge_depth;
-    s.gravity = gravity;
-    v = PaddleMotion(s).validity();
-  } else {
+  if (!(gravity > 0.0))
+    throw document.error_at("fluid.gravity", "a wave maker needs gravity, but |gravity| = " + format_number(gravity));
+  const auto validity = [&] {
+    if (maker.type != "relaxation") {
+      PaddleSettings s;
+      s.type = maker.type == "flap" ? PaddleType::flap : PaddleType::piston;
+      s.height = maker.height;
+      s.period = maker.period;
+      s.depth = maker.depth;
+      s.second_order = maker.theory == "second_order";
+      s.hinge_height = maker.hinge_depth;
+      s.gravity = gravity;
+      return PaddleMotion(s).validity();
+    }
     const WaveTheory theory = maker.theory == "stokes2" ? WaveTheory::stokes2 : WaveTheory::linear;
-    v = RegularWave(maker.height, maker.period, maker.depth, theory, gravity).validity();
+    return RegularWave(maker.height, maker.period, maker.depth, theory, gravity).validity();
+  };
+  WaveValidity v;
+  try {
+    v = validity();
+  } catch (const std::exception& e) {
+    // The dispersion relation has no computable root: ω²d/g overflows or underflows.
+    throw document.error_at("waves.maker.period", "no wave of period " + format_number(maker.period) +
+                                                      " s in depth " + format_number(maker.depth) +
+                                                      " m can be computed (" + e.what() + ")");
   }
   if (v.valid) return;
   const bool madsen = !v.breaking && v.second_harmonic_ratio <= stokes2_max_harmonic_ratio;
@@ -293,6 +316,7 @@ void resolve_case_files(CaseConfig& config, CaseDocument& document,
 }
 
 void check_case(const CaseConfig& config, const CaseDocument& document) {
+  check_time(config.time, document);
   check_fluid(config.fluid, document);
   check_walls(config.walls, document);
   require_unique_names(config.bodies, "bodies", document);

@@ -1,7 +1,7 @@
 #include "coupling/case_reader.h"
 
 #include <fstream>
-#include <sstream>
+#include <iterator>
 
 #include "coupling/case_checks.h"
 #include "coupling/case_overrides.h"
@@ -49,12 +49,13 @@ LoadedCase load_case(const fs::path& file, const std::vector<std::string>& overr
   if (!fs::exists(file, ec)) throw CaseError(label, "", YamlMark{}, "case file does not exist");
   if (fs::is_directory(file, ec))
     throw CaseError(label, "", YamlMark{}, "is a directory, not a case file");
-  std::ifstream in(file);
-  std::ostringstream text;
-  if (!in || !(text << in.rdbuf()))
-    throw CaseError(label, "", YamlMark{}, "case file cannot be read");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw CaseError(label, "", YamlMark{}, "case file cannot be read");
+  // Not `text << in.rdbuf()`: that fails on an empty file, which is "empty", not unreadable.
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (in.bad()) throw CaseError(label, "", YamlMark{}, "case file cannot be read");
   const fs::path absolute = fs::absolute(file).lexically_normal();
-  return load(text.str(), label, absolute.string(), absolute.parent_path(), overrides);
+  return load(text, label, absolute.string(), absolute.parent_path(), overrides);
 }
 
 LoadedCase load_case_from_string(std::string_view yaml, std::string_view file_label,

@@ -222,7 +222,7 @@ MapSpec mooring_keys() {
           .range(non_negative),
       field("EA", &M::EA, "N/m", "catenary, lumped: axial stiffness per metre of span")
           .range(non_negative),
-      field("segments", &M::segments, "-", "lumped: number of segments").range(at_least(1)),
+      field("segments", &M::segments, "-", "lumped: number of segments").range(between(1, 10000)),
       field("seabed", &M::seabed, "", "catenary, lumped: the line may rest on the floor"),
       field("tension_only", &M::tension_only, "", "the line goes slack instead of pushing"),
       field("diameter", &M::diameter, "m",

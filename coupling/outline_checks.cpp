@@ -69,7 +69,7 @@ std::optional<std::string> polygon_defect(const std::vector<Vec2>& polygon) {
   if (n < 3) return "needs at least 3 vertices, got " + std::to_string(n);
   for (std::size_t j = 1; j < n; ++j)
     for (std::size_t i = 0; i < j; ++i)
-      if (polygon[i] == polygon[j])
+      if (!((polygon[j] - polygon[i]).norm() > 0.0))  // == or too close for a distance
         return "vertices " + std::to_string(i) + " and " + std::to_string(j) + " coincide at " +
                point_text(polygon[i]);
   auto edge = [&](std::size_t i) { return std::pair(polygon[i], polygon[(i + 1) % n]); };
@@ -77,7 +77,8 @@ std::optional<std::string> polygon_defect(const std::vector<Vec2>& polygon) {
     // Neighbouring edges share a vertex; they are wrong only when they fold back onto each other.
     const auto [a, b] = edge(i);
     const Vec2& c = polygon[(i + 2) % n];
-    if (orientation(a, b, c) == 0 && (b - a).dot(c - b) < 0)
+    const Vec2 d0 = (b - a).normalized(), d1 = (c - b).normalized();
+    if (std::abs(cross(d0, d1)) < 1e-9 && d0.dot(d1) < 0)
       return "edges " + std::to_string(i) + " and " + std::to_string((i + 1) % n) +
              " fold back onto each other at " + point_text(b);
     for (std::size_t j = i + 2; j < n; ++j) {
@@ -100,8 +101,9 @@ std::optional<std::string> polygon_defect(const std::vector<Vec2>& polygon) {
 std::optional<std::string> polyline_defect(const std::vector<Vec2>& polyline) {
   const std::size_t n = polyline.size();
   if (n < 2) return "needs at least 2 points, got " + std::to_string(n);
+  // Not only ==: points 1e-300 apart differ, but their distance underflows to 0.
   for (std::size_t i = 0; i + 1 < n; ++i)
-    if (polyline[i] == polyline[i + 1])
+    if (!((polyline[i + 1] - polyline[i]).norm() > 0.0))
       return "points " + std::to_string(i) + " and " + std::to_string(i + 1) + " coincide at " +
              point_text(polyline[i]) + " (a zero-length segment)";
   for (std::size_t j = 2; j < n; ++j)
@@ -111,6 +113,14 @@ std::optional<std::string> polyline_defect(const std::vector<Vec2>& polyline) {
         return "point " + std::to_string(j) + " repeats point " + std::to_string(i) + " at " +
                point_text(polyline[i]);
     }
+  // A wall that turns back along itself has no side for the fluid at the turn.
+  for (std::size_t i = 0; i + 2 < n; ++i) {
+    const Vec2 d0 = (polyline[i + 1] - polyline[i]).normalized();
+    const Vec2 d1 = (polyline[i + 2] - polyline[i + 1]).normalized();
+    if (std::abs(cross(d0, d1)) < 1e-9 && d0.dot(d1) < 0.0)
+      return "segments " + std::to_string(i) + " and " + std::to_string(i + 1) +
+             " fold back onto each other at " + point_text(polyline[i + 1]);
+  }
   return std::nullopt;
 }
 

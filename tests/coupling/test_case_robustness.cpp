@@ -101,5 +101,69 @@ TEST(CaseRobustness, RelaxationMakerOfAHugeDepthIsRefusedQuickly) {
                               "puts the floor at y = -1e+08"));
 }
 
+// ---- found by the mutation test: exceptions of the wave theory and the wall builder
+// escaped as plain messages with no key path and no line.
+
+TEST(CaseRobustness, WaveMakerWithoutGravityIsRefusedAtGravity) {
+  EXPECT_TRUE(refused_quickly(kFlume + "  absorber: {from: 2.0, to: 3.0}\n", {"fluid.gravity=[0, 0]"}, "fluid.gravity",
+                              0, "a wave maker needs gravity, but |gravity| = 0"));
+  // Too weak to be told from zero: its norm underflows.
+  EXPECT_TRUE(refused_quickly(kFlume, {"fluid.gravity=[0, -1e-300]"}, "fluid.gravity", 0, "needs gravity"));
+}
+TEST(CaseRobustness, WavePeriodWithNoComputableWaveIsRefusedAtThePeriod) {
+  std::string yaml = kFlume;
+  yaml.replace(yaml.find("period: 1.2"), 11, "period: 1e-300");
+  EXPECT_TRUE(refused_quickly(yaml, {}, "waves.maker.period", 10, "no wave of period 1e-300 s in depth 0.4 m"));
+  yaml.replace(yaml.find("period: 1e-300"), 14, "period: 1e300");
+  EXPECT_TRUE(refused_quickly(yaml, {}, "waves.maker.period", 10, "can be computed"));
+}
+TEST(CaseRobustness, WallFoldingBackOnItselfIsRefusedAtThePolyline) {
+  std::string yaml = kTank;
+  yaml.replace(yaml.find("[1, 0.6]]"), 9, "[0.5, 0]]");
+  EXPECT_TRUE(refused_quickly(yaml, {}, "walls.0.polyline", 8,
+                              "polyline segments 1 and 2 fold back onto each other at [1, 0]"));
+}
+TEST(CaseRobustness, WallPointsTooCloseForADistanceAreRefused) {
+  EXPECT_TRUE(refused_quickly(kTank, {"walls.0.polyline=[[0, 0], [1e-300, 0]]"}, "walls.0.polyline", 0,
+                              "points 0 and 1 coincide at [0, 0] (a zero-length segment)"));
+}
+TEST(CaseRobustness, BodyPolygonWithVerticesTooCloseForADistanceIsRefused) {
+  // Vertices 3 and 4 are 1e-300 apart: they differ, but their distance underflows to 0.
+  EXPECT_TRUE(refused_quickly(kTank + "bodies:\n  - {name: b, mass: 1, inertia: 1, position: [0.5, 0.3],\n"
+                                      "     shape: {polygon: [[-0.1, -0.1], [0.1, -0.1], [0.1, 0.1], [1e-300, 0.1], [0, 0.1], "
+                                      "[-0.1, 0.1]]}}\n",
+                              {}, "bodies.0.shape.polygon", 11, "vertices 3 and 4 coincide"));
+}
+
+// ---- found by the mutation test: an empty case file was "cannot be read".
+
+TEST(CaseRobustness, EmptyCaseFileIsEmptyNotUnreadable) {
+  TempDir dir;
+  const fs::path file = dir.write("case.yaml", "");
+  try {
+    load_case(file, {});
+    FAIL() << "an empty file was accepted";
+  } catch (const CaseError& e) {
+    EXPECT_EQ(e.message, "the case file is empty") << e.what();
+  }
+}
+
+// ---- limits the mutation test showed missing: runs that could never finish.
+
+TEST(CaseRobustness, MillionsOfSnapshotsAreRefused) {
+  EXPECT_TRUE(refused_quickly(kTank, {"time.output_interval=1e-300"}, "time.output_interval", 0,
+                              "end / output_interval = 1e+299 snapshots, more than 1e+06"));
+}
+TEST(CaseRobustness, ATimeStepTooSmallToAdvanceTheClockIsRefused) {
+  EXPECT_TRUE(refused_quickly(kTank, {"time.dt_max=1e-20"}, "time.dt_max", 0, "steps at least, more than 1e+12"));
+}
+TEST(CaseRobustness, LumpedLineOfMillionsOfSegmentsIsRefusedByTheSchema) {
+  EXPECT_TRUE(refused(kTank + "bodies:\n  - {name: b, shape: {box: {width: 0.2, height: 0.1}}, density: 500, "
+                              "position: [0.5, 0.4]}\n"
+                              "moorings:\n  - {name: m, type: lumped, body: b, fairlead: [0, 0], anchor: [0.5, 0], "
+                              "length: 0.5, EA: 1e4, mass_per_length: 0.1, segments: 2000000000}\n",
+                      "moorings.0.segments", 12, "must be in [1, 10000], got 2000000000"));
+}
+
 }  // namespace
 }  // namespace isphbs
