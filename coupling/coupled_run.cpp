@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <omp.h>
 
+#include "coupling/blow_up.h"
 #include "coupling/body_outline.h"
 #include "coupling/csv_table.h"
 #include "coupling/fluid_body_coupling.h"
@@ -27,6 +28,9 @@ using Clock = std::chrono::steady_clock;
 
 /// Fraction of the fluid that may leave the domain before the run is called a blow-up.
 constexpr double lost_fraction_limit = 0.01;
+/// A step the limits of eq. (22) cut below this fraction of dt_max is a blow-up: speeds or
+/// accelerations a million times beyond what dt_max resolves.
+constexpr double min_step_fraction = 1.0e-6;
 /// Time-step limits of eq. (22).
 constexpr double viscous_limit = 0.125, acceleration_limit = 0.25;
 /// Steps between reorderings of the particles by cell, for memory locality.
@@ -194,6 +198,7 @@ RunOutcome run_case(const LoadedCase& loaded, Scene scene, const RunOptions& opt
     if (max_speed > 0.0) limit_by(c.time.cfl * h / max_speed, "cfl");
     if (fp.viscosity > 0.0) limit_by(viscous_limit * h * h / fp.viscosity, "viscous");
     if (max_accel > 0.0) limit_by(acceleration_limit * std::sqrt(h / max_accel), "acceleration");
+    const double dt_limited = dt;  // before landing on the output time: the step the flow allows
     // Land on the next output time in equal steps: a sliver of a step would give an
     // impulsive pressure ∝ 1/Δt and a spurious acceleration that shrinks the next steps.
     const double t_next_out = std::min(next_output * c.time.output_interval, t_end);
@@ -242,6 +247,11 @@ RunOutcome run_case(const LoadedCase& loaded, Scene scene, const RunOptions& opt
       why << "PPE did not converge (" << r.solve.iterations << " iterations, relative residual " << r.solve.residual << ")";
     else if (max_speed * dt > h)
       why << "particles move more than h in one step (|u|max = " << max_speed << " m/s): the flow is unstable";
+    else if (dt_limited < min_step_fraction * c.time.dt_max)
+      why << "the time step collapsed to " << dt_limited << " s (" << limit << " limit, dt_max "
+          << c.time.dt_max << " s): the flow is unstable";
+    else if (const std::string body = body_blow_up(scene, coupling.loads(), c.walls, dt, h); !body.empty())
+      why << body;
     if (why.str().empty()) {
       stats.lost += remove_escaped(scene, scene.domain_min, scene.domain_max);
       if (stats.lost > lost_fraction_limit * static_cast<double>(fluid0))

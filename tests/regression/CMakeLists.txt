@@ -25,3 +25,14 @@ add_custom_target(bless
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bless.sh ${CMAKE_BINARY_DIR}
   DEPENDS regression_coupled isphbs USES_TERMINAL
   COMMENT "Re-running the coupled regression cases and rewriting their stored references")
+
+# Runs that blow up on purpose (issue #6): exit code 1, status, readable particles.h5.
+add_executable(regression_blow_up test_blow_up.cpp)
+target_link_libraries(regression_blow_up PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json ${HDF5_LIBRARIES})
+target_include_directories(regression_blow_up SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
+target_compile_definitions(regression_blow_up PRIVATE
+  ISPHBS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ISPHBS_BINARY="$<TARGET_FILE:isphbs>"
+  ISPHBS_RUN_DIR="${CMAKE_CURRENT_BINARY_DIR}/runs")
+add_dependencies(regression_blow_up isphbs)
+gtest_discover_tests(regression_blow_up PROPERTIES LABELS regression TIMEOUT 300
+                     ENVIRONMENT OMP_WAIT_POLICY=passive DISCOVERY_TIMEOUT 60)
