@@ -13,6 +13,7 @@ endif()
 option(ISPHBS_SANITIZE "Build with AddressSanitizer + UBSan" OFF)
 option(ISPHBS_BUILD_TESTS "Build the test suite" ON)
 option(ISPHBS_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(ISPHBS_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang; instruments everything)" OFF)
 
 add_compile_options(-Wall -Wextra -Werror)
 # GCC 12's -Wrestrict misfires on std::string concatenation at -O2/-O3 (GCC bug 105329);
@@ -27,6 +28,16 @@ if(ISPHBS_SANITIZE)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     add_compile_options(-Wno-maybe-uninitialized)
   endif()
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(ISPHBS_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "ISPHBS_BUILD_FUZZERS needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Coverage for libFuzzer in every library, and the sanitizers that turn bugs into findings.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -50,7 +61,12 @@ add_subdirectory(fluid)
 add_subdirectory(bodies)
 add_subdirectory(coupling)
 
-if(ISPHBS_BUILD_TESTS)
+if(ISPHBS_BUILD_TESTS OR ISPHBS_BUILD_FUZZERS)
   enable_testing()
+endif()
+if(ISPHBS_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(ISPHBS_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()

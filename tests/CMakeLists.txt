@@ -21,6 +21,17 @@ endforeach()
 
 add_subdirectory(regression)
 
+# The mutation test (label fuzz): 150 broken variants of the shipped cases through
+# `isphbs check`, a few accepted ones run for some steps; none may crash, hang or be refused
+# without naming its line or key. The full run (1000 mutants) is in docs/user-guide.md.
+find_program(ISPHBS_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(ISPHBS_PYTHON3)
+  add_test(NAME mutation_cases_short
+           COMMAND ${ISPHBS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/mutate_cases.py
+                   --isphbs $<TARGET_FILE:isphbs> --count 150 --seed 6 --jobs 2 --run-sample 3)
+  set_tests_properties(mutation_cases_short PROPERTIES LABELS fuzz TIMEOUT 600)
+endif()
+
 if(ISPHBS_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
