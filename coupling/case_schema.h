@@ -29,6 +29,9 @@ enum class ValueType {
   map_list,     ///< list of maps with the same keys
 };
 
+/// Bound of every coordinate of a point (and component of a vector) in a case, m or SI.
+constexpr double max_coordinate = 1.0e9;
+
 /// "a number", "a list of [x, y] points", ... for messages and documentation.
 std::string_view type_name(ValueType type);
 

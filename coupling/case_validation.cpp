@@ -195,8 +195,10 @@ class Validator {
           node.is_sequence() ? plural(node.children.size(), "entry") : shown(node);
       fail(node, path, "expected a point [x, y] of 2 numbers, got " + got);
     }
+    // Far beyond any tank, and so that distances and areas of points cannot overflow.
+    constexpr NumberRange coordinate = between(-max_coordinate, max_coordinate);
     for (std::size_t i = 0; i < 2; ++i)
-      number(ValueType::number, std::nullopt, node.children[i], join_path(path, i));
+      number(ValueType::number, coordinate, node.children[i], join_path(path, i));
   }
 
   void list(const KeySpec& key, const CaseNode& node, const std::string& path,

@@ -57,6 +57,14 @@ std::string without_prefix(const std::string& what, const std::string& key) {
 
 std::string point_text(const Vec2& p) { return "[" + brief(p.x()) + ", " + brief(p.y()) + "]"; }
 
+/// Whether x lies strictly inside a block's region (a box under its cosine top, or a polygon).
+bool inside_block(const FluidBlock& b, const Vec2& x) {
+  if (b.shape == FluidBlock::Shape::polygon) return contains(b.polygon, x);
+  double top = b.max.y();
+  if (b.surface) top += b.surface->amplitude * std::cos(b.surface->wavenumber * x.x() + b.surface->phase);
+  return b.min.x() < x.x() && x.x() < b.max.x() && b.min.y() < x.y() && x.y() < top;
+}
+
 /// Top of the highest fluid block: the still-water level unless the case gives it.
 double highest_block_top(const FluidConfig& fluid) {
   double top = -1e300;
@@ -439,6 +447,14 @@ Scene build_scene(const LoadedCase& loaded) {
     }
     if (pts.empty())
       throw loaded.error_at("fluid.blocks." + std::to_string(k), "no fluid particle remains once walls and bodies are cut out");
+    // Overlapping blocks would put two particles on one spot (the PPE then has no solution).
+    for (std::size_t j = 0; j < k; ++j) {
+      const auto inside = [&b = c.fluid.blocks[j]](const Vec2& x) { return inside_block(b, x); };
+      if (const auto n = std::count_if(pts.begin(), pts.end(), inside); n > 0)
+        throw loaded.error_at("fluid.blocks." + std::to_string(k),
+                              "overlaps fluid.blocks." + std::to_string(j) + " (" + std::to_string(n) +
+                                  " of its particles lie inside it): blocks must not overlap");
+    }
     for (const Vec2& x : pts) {
       ps.add(Kind::fluid, x);
       lo = lo.cwiseMin(x);

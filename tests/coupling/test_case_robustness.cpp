@@ -72,7 +72,7 @@ TEST(CaseRobustness, DxFarTooFineIsRefusedBeforeAnyParticleIsMade) {
 }
 TEST(CaseRobustness, AnAbsurdlyLongWallIsRefusedNamingIt) {
   std::string yaml = kTank;
-  yaml.replace(yaml.find("[1, 0.6]]"), 9, "[1, 1e300]]");
+  yaml.replace(yaml.find("[1, 0.6]]"), 9, "[1, 1e9]]");  // as far as a point may lie
   EXPECT_TRUE(refused_quickly(yaml, {}, "fluid.dx", 4, "of them from walls.0"));
 }
 TEST(CaseRobustness, ALargeButPossibleSceneIsStillBuilt) {
@@ -133,6 +133,28 @@ TEST(CaseRobustness, BodyPolygonWithVerticesTooCloseForADistanceIsRefused) {
                                       "     shape: {polygon: [[-0.1, -0.1], [0.1, -0.1], [0.1, 0.1], [1e-300, 0.1], [0, 0.1], "
                                       "[-0.1, 0.1]]}}\n",
                               {}, "bodies.0.shape.polygon", 11, "vertices 3 and 4 coincide"));
+}
+
+// ---- found by the mutation test: accepted, then the run failed.
+
+TEST(CaseRobustness, OverlappingFluidBlocksAreRefused) {
+  // A block given twice put two particles on every spot: the PPE failed at step 2.
+  EXPECT_TRUE(refused_quickly(kTank, {"fluid.blocks=[{box: {min: [0, 0], max: [1, 0.4]}}, "
+                                                      "{box: {min: [0.5, 0.2], max: [0.8, 0.3]}}]"},
+                              "fluid.blocks.1", 5,
+                              "overlaps fluid.blocks.0 (75 of its particles lie inside it): blocks must not overlap"));
+  // Blocks that only touch are one body of water.
+  const LoadedCase touching = load_case_from_string(
+      kTank, "case.yaml",
+      {"fluid.blocks=[{box: {min: [0, 0], max: [0.5, 0.4]}}, {box: {min: [0.5, 0], max: [1, 0.4]}}, "
+       "{polygon: [[0, 0.4], [1, 0.4], [0.5, 0.5]]}]"});
+  EXPECT_NO_THROW(build_scene(touching));
+}
+TEST(CaseRobustness, PointsBeyondAnyTankAreRefused) {
+  // A body at x = 1e308 was "inside" the tank: its distance to the walls overflowed to +inf.
+  EXPECT_TRUE(refused(kTank + "bodies:\n  - {name: b, shape: {box: {width: 0.2, height: 0.1}}, density: 500,\n"
+                              "     position: [1e308, 0.3]}\n",
+                      "bodies.0.position.0", 11, "must be in [-1e+09, 1e+09], got 1e308"));
 }
 
 // ---- found by the mutation test: an empty case file was "cannot be read".
