@@ -103,7 +103,8 @@ MapSpec fluid_keys() {
             "alpha of the mixed PPE source; 0 = pure divergence-free")
           .range(between(0.0, 1.0)),
       field("pressure_floor", &F::pressure_floor, "Pa",
-            "tension cut-off: PPE pressures below it are raised to it"),
+            "tension cut-off: PPE pressures below it are raised to it")
+          .range(at_most(0.0)),
       section("solver", &F::solver, solver_keys(), "pressure Poisson solver"),
       section("blocks", &F::blocks, fluid_block_keys(),
               "regions filled with fluid at rest, hydrostatic pressure")

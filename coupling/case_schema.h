@@ -53,6 +53,9 @@ constexpr NumberRange above(double lo) {
 constexpr NumberRange at_least(double lo) {
   return {lo, NumberRange{}.hi, false, false};
 }
+constexpr NumberRange at_most(double hi) {
+  return {NumberRange{}.lo, hi, false, false};
+}
 constexpr NumberRange between(double lo, double hi, bool lo_open = false, bool hi_open = false) {
   return {lo, hi, lo_open, hi_open};
 }

@@ -211,9 +211,16 @@ RunOutcome run_case(const LoadedCase& loaded, Scene scene, const RunOptions& opt
     // fluid, t → t + Δt, in the case's coupling scheme (method.md §6); then the relaxation
     // zones blend the completed step's fluid velocities toward their targets at t + Δt
     // (method.md §10).
-    if (scene.paddle) scene.paddle->move(ps, t, dt);
-    const StepReport r = coupling.advance(fluid, ps, t, dt, coupled);
-    if (!scene.relaxation_zones.empty()) apply_relaxation(ps, scene.relaxation_zones, t + dt, dt);
+    StepReport r;
+    std::string step_failed;  // a step that throws (a neighbour search on exploded positions) blew up
+    try {
+      if (scene.paddle) scene.paddle->move(ps, t, dt);
+      r = coupling.advance(fluid, ps, t, dt, coupled);
+      if (!scene.relaxation_zones.empty()) apply_relaxation(ps, scene.relaxation_zones, t + dt, dt);
+    } catch (const std::exception& e) {
+      step_failed = e.what();
+      r.solve.converged = true;  // not a PPE failure: the step did not get that far, or it says why
+    }
     coupling_iterations += coupled.iterations;
     coupling_unconverged += !coupled.converged;
     coupling_extra_solves += coupled.extra_solves;
@@ -241,7 +248,8 @@ RunOutcome run_case(const LoadedCase& loaded, Scene scene, const RunOptions& opt
 
     // Blow-up diagnosis: stop, say when and why; what was written stays readable.
     std::ostringstream why;
-    if (!r.finite) why << "non-finite fluid velocity, position or pressure";
+    if (!step_failed.empty()) why << "the step failed: " << step_failed;
+    else if (!r.finite) why << "non-finite fluid velocity, position or pressure";
     else if (!coupled.instability.empty()) why << coupled.instability;
     else if (!r.solve.converged)
       why << "PPE did not converge (" << r.solve.iterations << " iterations, relative residual " << r.solve.residual << ")";

@@ -87,7 +87,12 @@ double column_height(const ParticleSet& ps, double dx) { return fluid_extent(ps,
 
 double fluid_area(const ParticleSet& ps, const FluidParameters& fluid, double sigma0) {
   CellGrid grid;
-  grid.build(ps.position, fluid.kernel.support());
+  try {
+    grid.build(ps.position, fluid.kernel.support());
+  } catch (const std::runtime_error&) {
+    // Positions a blow-up left non-finite or scattered beyond any grid: no area to measure.
+    return std::numeric_limits<double>::quiet_NaN();
+  }
   const double v = fluid.volume();
   double area = 0.0;
   for (std::size_t i = 0; i < ps.size(); ++i) {

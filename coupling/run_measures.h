@@ -36,7 +36,8 @@ double front_position(const ParticleSet& particles, double dx);
 /// first gap wider than 2 dx, so droplets of spray above it do not count.
 double column_height(const ParticleSet& particles, double dx);
 
-/// Fluid area from the particle number density (eq. 23): V σ₀/σᵢ inside, V at the surface.
+/// Fluid area from the particle number density (eq. 23): V σ₀/σᵢ inside, V at the surface;
+/// NaN when the positions cannot be searched (non-finite, or scattered by a blow-up).
 double fluid_area(const ParticleSet& particles, const FluidParameters& fluid, double sigma0);
 
 /// Kinetic + potential energy of the fluid per metre of span (potential from y = 0).

@@ -157,6 +157,11 @@ TEST(CaseRobustness, PointsBeyondAnyTankAreRefused) {
                       "bodies.0.position.0", 11, "must be in [-1e+09, 1e+09], got 1e308"));
 }
 
+TEST(CaseRobustness, APositivePressureFloorIsRefused) {
+  // It raised every fluid pressure above the walls' and the first step blew the fluid apart.
+  EXPECT_TRUE(refused(kTank, "fluid.pressure_floor", 0, "must be <= 0, got 1e300", {"fluid.pressure_floor=1e300"}));
+}
+
 // ---- found by the mutation test: an empty case file was "cannot be read".
 
 TEST(CaseRobustness, EmptyCaseFileIsEmptyNotUnreadable) {

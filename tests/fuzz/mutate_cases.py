@@ -17,8 +17,9 @@ timeout and is classified:
   hang       the timeout
 
 A sample of the accepted mutants is then run for a few steps (`isphbs run --set
-time.end=...`) and classified the same way, a blow-up (exit 1, summary.json status) being
-an acceptable outcome. Exit status 0 when no mutant crashed, hung or was refused
+time.end=...`): `ran` (exit 0, status ok) and `blew_up` (exit 1, summary.json status
+saying why) are acceptable; `failed` (any other exit, or no summary), `crash` and `hang`
+are not. Exit status 0 when no mutant crashed, hung or was refused
 unlocated. Debian's /usr/bin/python3 only (PyYAML is used when present, for the
 structural mutations; text mutations otherwise).
 
@@ -397,9 +398,9 @@ def run_short(binary, mutant, out, timeout, end):
         return "ran", ""
     if p.returncode == 1 and status and status != "ok":
         return "blew_up", status
-    if p.returncode == 2:
-        return "refused", stderr.strip().splitlines()[-1] if stderr.strip() else ""
-    return "crash", "exit %d, status %r: %s" % (p.returncode, status, stderr[-2000:])
+    # Exit 2 after `check` accepted the case: the run failed as if the input were bad (an
+    # exception in the time loop), without a summary saying why. A defect, like a crash.
+    return "failed", "exit %d, status %r: %s" % (p.returncode, status, stderr[-2000:])
 
 
 def main():
@@ -457,15 +458,15 @@ def main():
         out = os.path.join(work, "run_" + os.path.basename(m["file"])[:-5])
         m["run"], m["run_message"] = run_short(args.isphbs, m["file"], out, args.run_timeout, args.run_end)
         run_counts[m["run"]] += 1
-        if m["run"] != "crash" and m["run"] != "hang" and not args.keep:
+        if m["run"] in ("ran", "blew_up") and not args.keep:
             shutil.rmtree(out, ignore_errors=True)
     if sample:
         print("short runs of %d accepted mutants (time.end = %g s), %.0f s:" % (len(sample), args.run_end, time.time() - t1))
-        for k in ("ran", "blew_up", "refused", "crash", "hang"):
+        for k in ("ran", "blew_up", "failed", "crash", "hang"):
             print("  %-10s %5d" % (k, run_counts.get(k, 0)))
 
     bad = [m for m in mutants if m["result"] in ("crash", "hang", "unlocated")]
-    bad += [m for m in sample if m["run"] in ("crash", "hang")]
+    bad += [m for m in sample if m["run"] in ("crash", "hang", "failed")]
     for m in bad[:20]:
         print("FAIL %s (%s: %s): %s %s" % (m["file"], m["origin"], m["mutation"], m.get("run", m["result"]),
                                           (m.get("run_message") or m["message"])[:400]))

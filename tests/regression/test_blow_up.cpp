@@ -129,4 +129,18 @@ bodies:
   EXPECT_NEAR(last.time, t_stop, 1e-12);
 }
 
+/// Gravity of 1e9 m/s² scatters the fluid over kilometres in the first step. That run used
+/// to end with exit code 2 ("particle cloud too sparse for the cell grid", thrown while
+/// summing up the fluid area) and no summary.json; found by the mutation test.
+TEST(BlowUp, FluidScatteredBeyondAnyGridStillGetsItsSummary) {
+  const Outcome o = run(std::string(ISPHBS_SOURCE_DIR) + "/cases/still_water/still_water.yaml", "blow_up_scattered",
+                        "--set fluid.gravity=[0,-1e9] --set time.end=0.01");
+  EXPECT_EQ(o.exit_code, 1) << o.stderr_text;
+  ASSERT_TRUE(o.summary.is_object());
+  const std::string status = o.summary["status"];
+  EXPECT_EQ(status.rfind("blow-up at t = 0.002 s, step 1: particles move more than h", 0), 0u) << status;
+  EXPECT_TRUE(o.summary["volume_drift"].is_null());  // no area to measure
+  EXPECT_NEAR(read_last_snapshot(fs::path(ISPHBS_RUN_DIR) / "blow_up_scattered").time, 0.002, 1e-12);
+}
+
 }  // namespace
