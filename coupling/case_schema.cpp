@@ -15,6 +15,8 @@ using schema::section;
 
 constexpr NumberRange positive = above(0.0);
 constexpr NumberRange non_negative = at_least(0.0);
+/// x or y of a place: the bound every point's coordinates have too (case_validation.cpp).
+constexpr NumberRange coordinate = between(-max_coordinate, max_coordinate);
 
 MapSpec time_keys() {
   using T = TimeConfig;
@@ -85,7 +87,7 @@ MapSpec fluid_keys() {
       field("gravity", &F::gravity, "m/s^2", "gravitational acceleration"),
       field("dx", &F::dx, "m", "initial particle spacing").required().range(positive),
       field("still_water_level", &F::still_water_level, "m",
-            "y of the still surface; absent: top of the highest block"),
+            "y of the still surface; absent: top of the highest block").range(coordinate),
       field("kernel", &F::kernel, "", "smoothing kernel").choices({"wendland_c2", "cubic_spline"}),
       field("h_over_dx", &F::h_over_dx, "-", "smoothing length over particle spacing")
           .range(between(1.0, 3.0)),
@@ -258,7 +260,7 @@ MapSpec wave_maker_keys() {
       field("type", &W::type, "", "paddle (piston, flap) or relaxation inlet zone")
           .required()
           .choices({"piston", "flap", "relaxation"}),
-      field("x", &W::x, "m", "piston, flap: rest position of the paddle"),
+      field("x", &W::x, "m", "piston, flap: rest position of the paddle").range(coordinate),
       field("height", &W::height, "m", "wave height H (crest to trough)")
           .required()
           .range(positive),
@@ -269,8 +271,8 @@ MapSpec wave_maker_keys() {
       field("ramp", &W::ramp, "s", "duration of the start-up ramp").range(non_negative),
       field("hinge_depth", &W::hinge_depth, "m", "flap: height of the hinge above the floor")
           .range(non_negative),
-      field("from", &W::from, "m", "relaxation: x where the zone starts"),
-      field("to", &W::to, "m", "relaxation: x where the zone ends"),
+      field("from", &W::from, "m", "relaxation: x where the zone starts").range(coordinate),
+      field("to", &W::to, "m", "relaxation: x where the zone ends").range(coordinate),
   }};
 }
 
@@ -279,8 +281,8 @@ MapSpec absorber_keys() {
   return {{
       field("type", &A::type, "", "absorbing zone relaxing towards still water")
           .choices({"relaxation"}),
-      field("from", &A::from, "m", "x where the zone starts").required(),
-      field("to", &A::to, "m", "x where the zone ends").required(),
+      field("from", &A::from, "m", "x where the zone starts").required().range(coordinate),
+      field("to", &A::to, "m", "x where the zone ends").required().range(coordinate),
   }};
 }
 
@@ -316,7 +318,7 @@ MapSpec gauge_keys() {
   using G = GaugeConfig;
   return {{
       field("name", &G::name, "", "unique name, a column of gauges.csv").required(),
-      field("x", &G::x, "m", "x at which the free-surface elevation is measured").required(),
+      field("x", &G::x, "m", "x at which the free-surface elevation is measured").required().range(coordinate),
   }};
 }
 

@@ -155,6 +155,10 @@ TEST(CaseRobustness, PointsBeyondAnyTankAreRefused) {
   EXPECT_TRUE(refused(kTank + "bodies:\n  - {name: b, shape: {box: {width: 0.2, height: 0.1}}, density: 500,\n"
                               "     position: [1e308, 0.3]}\n",
                       "bodies.0.position.0", 11, "must be in [-1e+09, 1e+09], got 1e308"));
+  // The places given as one number have the same bound.
+  EXPECT_TRUE(refused(kTank + "gauges: [{name: g, x: -1e10}]\n", "gauges.0.x", 9, "must be in [-1e+09, 1e+09]"));
+  EXPECT_TRUE(refused(kTank, "fluid.still_water_level", 0, "must be in [-1e+09, 1e+09], got 1e308",
+                      {"fluid.still_water_level=1e308"}));
 }
 
 TEST(CaseRobustness, APositivePressureFloorIsRefused) {
