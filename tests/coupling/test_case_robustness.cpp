@@ -1,7 +1,8 @@
-// Regression tests for what the fuzz target and the mutation test of the shipped cases
-// found (issue #6, docs/validation.md "Reliability"): inputs that hung `isphbs check`, or
-// were refused by an exception that named no key and no line. Each must now be refused
-// quickly with a CaseError at its key path and line.
+// Regression tests for the defects the reliability work of issue #6 found (docs/validation.md,
+// "Reliability"), by the mutation test of the shipped cases, by probing every key with
+// extreme --set values and by reading the scene builder: inputs that hung `isphbs check`,
+// were refused by an exception that named no key and no line, or were accepted and then
+// failed the run. Each must now be refused quickly with a CaseError at its key path and line.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -62,8 +63,8 @@ waves:
   return ::testing::AssertionFailure() << "the scene was built";
 }
 
-// ---- found by the mutation test: a dx far too fine filled the memory (dx = 1e-9 hung
-// `isphbs check` for minutes, making 1e9 wall particles), and so did absurd extents.
+// ---- a dx far too fine filled the memory (dx = 1e-9: `isphbs check` of still_water had
+// not finished after 60 s, making wall particles by the billion), and so did absurd extents.
 
 TEST(CaseRobustness, DxFarTooFineIsRefusedBeforeAnyParticleIsMade) {
   EXPECT_TRUE(refused_quickly(kTank, {"fluid.dx=1e-9"}, "fluid.dx", 4,
@@ -91,8 +92,8 @@ TEST(CaseRobustness, TheEstimateBoundsWhatIsBuilt) {
   }
 }
 
-// ---- found by the mutation test: the floor search below a wave maker marched in steps
-// of dx/8 over ten depths, so a huge depth never finished.
+// ---- found reading the scene builder: the floor search below a wave maker marched in
+// steps of dx/8 over ten depths (4e11 steps for a depth of 1e8 m at dx = 0.02).
 
 TEST(CaseRobustness, RelaxationMakerOfAHugeDepthIsRefusedQuickly) {
   std::string yaml = kFlume;
@@ -101,7 +102,7 @@ TEST(CaseRobustness, RelaxationMakerOfAHugeDepthIsRefusedQuickly) {
                               "puts the floor at y = -1e+08"));
 }
 
-// ---- found by the mutation test: exceptions of the wave theory and the wall builder
+// ---- found probing keys with --set: exceptions of the wave theory and the wall builder
 // escaped as plain messages with no key path and no line.
 
 TEST(CaseRobustness, WaveMakerWithoutGravityIsRefusedAtGravity) {
@@ -135,7 +136,8 @@ TEST(CaseRobustness, BodyPolygonWithVerticesTooCloseForADistanceIsRefused) {
                               {}, "bodies.0.shape.polygon", 11, "vertices 3 and 4 coincide"));
 }
 
-// ---- found by the mutation test: accepted, then the run failed.
+// ---- found by the mutation test (overlapping blocks, a body at 1e308) and by probing
+// (pressure_floor): accepted, then the run failed.
 
 TEST(CaseRobustness, OverlappingFluidBlocksAreRefused) {
   // A block given twice put two particles on every spot: the PPE failed at step 2.
@@ -179,7 +181,8 @@ TEST(CaseRobustness, EmptyCaseFileIsEmptyNotUnreadable) {
   }
 }
 
-// ---- limits the mutation test showed missing: runs that could never finish.
+// ---- limits found missing in the audit: runs that could never finish, a lumped line
+// of 2e9 segments (as many nodes allocated).
 
 TEST(CaseRobustness, MillionsOfSnapshotsAreRefused) {
   EXPECT_TRUE(refused_quickly(kTank, {"time.output_interval=1e-300"}, "time.output_interval", 0,
