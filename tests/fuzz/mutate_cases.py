@@ -447,8 +447,11 @@ def main():
     print("mutation test: %d mutants of %d cases, seed %d, %.0f s" % (len(mutants), len(seeds), args.seed, check_seconds))
     for k in ("accepted", "refused", "unlocated", "crash", "hang"):
         print("  %-10s %5d" % (k, counts.get(k, 0)))
-    located = sum(1 for m in mutants if m["result"] == "refused" and re.match(r".*?\.yaml:\d+:\d+: ", m["message"]))
-    print("  (refused with LINE:COL: %d; with the key path only: %d)" % (located, counts.get("refused", 0) - located))
+    refused = [m for m in mutants if m["result"] == "refused"]
+    located = sum(1 for m in refused if re.match(r".*?\.yaml:\d+:\d+: ", m["message"]))
+    whole = sum(1 for m in refused if re.search(r"\.yaml: (the case file is empty|case file cannot be read)", m["message"]))
+    print("  (refused with LINE:COL: %d; with the key path only: %d; the file as a whole (empty): %d)"
+          % (located, len(refused) - located - whole, whole))
 
     accepted = [m for m in mutants if m["result"] == "accepted"]
     sample = random.Random(args.seed + 1).sample(accepted, min(args.run_sample, len(accepted)))
