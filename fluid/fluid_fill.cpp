@@ -9,16 +9,21 @@ namespace isphbs {
 
 std::vector<Vec2> fill_box(const Vec2& min, const Vec2& max, double dx, const std::optional<CosineTop>& top) {
   std::vector<Vec2> out;
-  const double amp = top ? std::abs(top->amplitude) : 0.0;
   const int nx = static_cast<int>(std::lround((max.x() - min.x()) / dx));
-  const int ny = static_cast<int>(std::ceil((max.y() + amp - min.y()) / dx - 1e-9));
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) {
-      const Vec2 p(min.x() + (i + 0.5) * dx, min.y() + (j + 0.5) * dx);
-      double y_top = max.y();
-      if (top) y_top += top->amplitude * std::cos(top->wavenumber * p.x() + top->phase);
-      if (p.y() < y_top) out.push_back(p);
-    }
+  const int ny = std::max(1, static_cast<int>(std::lround((max.y() - min.y()) / dx)));
+  for (int i = 0; i < nx; ++i) {
+    const double x = min.x() + (i + 0.5) * dx;
+    // Under a cosine top every column keeps the ny particles of the flat block, spaced
+    // evenly up to its own top: the water a column stands for then ends at y_top exactly.
+    // Clipping a lattice at y_top instead rounds each column to whole spacings, a
+    // staircase whose error (up to dx/2) is as large as a small wave: a 0.8 dx standing
+    // wave started with a third harmonic of a quarter of its amplitude.
+    double height = max.y() - min.y();
+    if (top) height += top->amplitude * std::cos(top->wavenumber * x + top->phase);
+    if (height <= 0.0) continue;
+    const double dy = top ? height / ny : dx;
+    for (int j = 0; j < ny; ++j) out.emplace_back(x, min.y() + (j + 0.5) * dy);
+  }
   return out;
 }
 

@@ -15,7 +15,10 @@ struct CosineTop {
   double amplitude = 0.0, wavenumber = 0.0, phase = 0.0;
 };
 
-/// Lattice points (i + ½)dx, (j + ½)dx from `min` inside the box (and under a cosine top).
+/// Lattice points (i + ½)dx, (j + ½)dx from `min` inside the box. Under a cosine top each
+/// column's points are stretched evenly up to its top, (j + ½)·(y_top − min.y)/n_y, so the
+/// filled surface is the cosine, not a staircase; the spacing then differs from dx by the
+/// wave's relative height A/(max.y − min.y).
 std::vector<Vec2> fill_box(const Vec2& min, const Vec2& max, double dx, const std::optional<CosineTop>& top);
 
 /// Lattice points inside a polygon, lattice anchored at its bounding box.

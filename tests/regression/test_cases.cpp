@@ -116,15 +116,12 @@ TEST(DamBreak, DISABLED_ColumnFollowsConvergedVofTo0p4s) {
   EXPECT_LT(reference(s, "column_vs_interfoam")["error"].get<double>(), 0.03);
 }
 
-/// Standing wave A = 0.02 m, kA = 0.063: the period of linear theory, within 1.5 %
-/// (issue #2); the amplitude correction to the period is O((kA)²) ≈ 0.4 %. The case runs
-/// two periods (2.4 s): beyond about 2.5 periods the contact line at the walls degrades
-/// (docs/validation.md, known gap).
-// DISABLED — known gap, reported in docs/validation.md and the issue note: the wave is not
-// clean (amplitude at the centre antinode wanders by ±50 % within the first period and the
-// contact line degrades after ~2 periods), so the measured period scatters between 0.1 %
-// and 4.4 % from run to run. Enable once the free-surface / contact-line treatment is fixed.
-TEST(StandingWave, DISABLED_PeriodMatchesLinearTheory) {
+/// Standing wave A = 0.02 m, kA = 0.063, d/dx = 40: the period of linear theory within
+/// 1.5 % (issue #2). The amplitude correction to the period is O((kA)²) ≈ 0.4 %, and the
+/// resolution error measured at d/dx = 20, 40, 80 is 2.1 %, 0.4 %, 0.3 % (docs/validation.md),
+/// so 1.5 % leaves room for the first but fails a wave started as a lattice staircase
+/// (4.7 %: its third harmonic, 28 % of A, shifts the gauge's crossings).
+TEST(StandingWave, PeriodMatchesLinearTheory) {
   const json s = run_case("cases/standing_wave/standing_wave.yaml", "standing_wave");
   ASSERT_EQ(s["status"], "ok");
   EXPECT_LT(reference(s, "period_vs_linear_theory")["error"].get<double>(), 0.015);
