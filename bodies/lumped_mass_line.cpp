@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -23,6 +24,15 @@ LumpedMassLine::LumpedMassLine(const LumpedLineProperties& properties,
     throw std::invalid_argument(
         "lumped line: diameter, axial damping and the drag and added-mass coefficients "
         "must be ≥ 0");
+  if (p.seabed && fairlead.y() < anchor.y()) {
+    // The seabed is the horizontal floor through the anchor (eq. 30): a fairlead beneath
+    // it would drag its half node through the floor's spring from the first substep.
+    std::ostringstream message;
+    message << "lumped line: the fairlead (y = " << fairlead.y()
+            << ") lies below the seabed, which is at the anchor's height (y = " << anchor.y()
+            << "); a line hanging below its anchor needs seabed: false";
+    throw std::invalid_argument(message.str());
+  }
   const int n = p.segments;
   segment_length_ = p.length / n;
   const double l0 = segment_length_, m = p.mass_per_length;

@@ -57,8 +57,9 @@ struct LumpedLineProperties {
 class LumpedMassLine final : public MooringLine {
  public:
   /// Nodes start evenly spaced on the straight chord from the anchor to the fairlead, at
-  /// rest. Throws std::invalid_argument for non-positive length, mass, EA or segments, or
-  /// negative diameter, damping or coefficients.
+  /// rest. Throws std::invalid_argument for non-positive length, mass, EA or segments,
+  /// negative diameter, damping or coefficients, or, with a seabed, a fairlead below the
+  /// anchor (the seabed's height).
   LumpedMassLine(const LumpedLineProperties& properties, const MooringEnvironment& environment,
                  const Vec2& anchor, const Vec2& fairlead);
 

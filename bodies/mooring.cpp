@@ -1,6 +1,7 @@
 // Moorings as per-substep force elements on Bullet bodies; see mooring.h.
 #include "bodies/mooring.h"
 
+#include <cmath>
 #include <stdexcept>
 #include <utility>
 
@@ -23,10 +24,22 @@ std::unique_ptr<MooringLine> make_spring(const MooringConfig& c, const MooringEn
 }
 
 std::unique_ptr<MooringLine> make_catenary(const MooringConfig& c, const MooringEnvironment& env,
-                                           const Vec2&) {
+                                           const Vec2& fairlead_world) {
   const ElasticCatenaryLine line{c.length, submerged_weight(c.mass_per_length, c.diameter, env),
                                  c.EA, c.seabed};
-  return std::make_unique<QuasiStaticCatenaryLine>(line, c.anchor);
+  auto made = std::make_unique<QuasiStaticCatenaryLine>(line, c.anchor);
+  // Solved once where the fairlead starts, so that a geometry the catenary cannot take (a
+  // fairlead below the seabed) is refused with the case, not at the first substep.
+  const Vec2 chord = fairlead_world - c.anchor;
+  try {
+    solve_elastic_catenary(line, std::abs(chord.x()), chord.y());
+  } catch (const std::exception& e) {
+    throw std::invalid_argument(std::string("the line cannot hang from where its fairlead starts: ") +
+                                e.what() + (c.seabed && chord.y() < 0.0
+                                                ? " (a line hanging below its anchor needs seabed: false)"
+                                                : ""));
+  }
+  return made;
 }
 
 std::unique_ptr<MooringLine> make_lumped(const MooringConfig& c, const MooringEnvironment& env,

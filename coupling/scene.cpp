@@ -91,13 +91,25 @@ void build_moorings_and_joints(const LoadedCase& loaded, Scene& scene,
     const double inside = signed_distance(mc.fairlead, body.outline, true);  // > 0 inside
     if (inside < -dx)
       scene.warnings.push_back(key + ".fairlead: " + point_text(mc.fairlead) + " lies " + brief(-inside) +
-                               " m outside body '" + mc.name + "' (body frame): the line pulls there as on a rigid arm");
+                               " m outside body '" + mc.body + "' (body frame): the line pulls there as on a rigid arm");
     try {
       scene.moorings.push_back(attach_mooring(*world, *body.model, mc, environment));
     } catch (const std::invalid_argument& e) {
       throw loaded.error_at(key, without_prefix(e.what(), key));
     }
     const Vec2 fairlead = scene.moorings.back()->fairlead_position();
+    if (mc.type != "spring") {
+      const double strain = (fairlead - mc.anchor).norm() / mc.length - 1.0;
+      if (strain > 0.05)
+        scene.warnings.push_back(key + ".length: the chord from anchor to fairlead is " + brief(100.0 * strain) +
+                                 " % longer than the unstretched line '" + mc.name + "', which starts stretched by at "
+                                 "least that (tension >= EA x strain = " + brief(mc.EA * strain) +
+                                 " N/m); mooring lines seldom stretch more than a few per cent");
+      if (mc.seabed && !c.walls.empty() && wall_distance(mc.anchor - Vec2(0.0, dx)) > 0.0)
+        scene.warnings.push_back(key + ".anchor: line '" + mc.name + "' has seabed: true, which puts its seabed at the "
+                                 "anchor's height y = " + brief(mc.anchor.y()) + ", but the tank's floor lies more than "
+                                 "dx below the anchor; anchor it on the floor, or set seabed: false");
+    }
     std::ostringstream d;
     d << "mooring '" << mc.name << "': " << mc.type << " line from body '" << mc.body << "' at "
       << point_text(mc.fairlead) << " (body frame) to anchor " << point_text(mc.anchor) << ", unstretched length "
@@ -112,6 +124,24 @@ void build_moorings_and_joints(const LoadedCase& loaded, Scene& scene,
     const std::string key = "joints." + std::to_string(j);
     if (!c.walls.empty() && wall_distance(jc.point) < -0.5 * dx)
       throw loaded.error_at(key + ".point", "joint point " + point_text(jc.point) + " lies outside the tank");
+    if (jc.type == "hinge") {
+      const SceneBody &a = body_of(jc.bodies[0]), &b = body_of(jc.bodies[1]);
+      const auto outside = [&](const SceneBody& body) {
+        return -signed_distance(jc.point, place_outline(body.outline, body.initial.position, body.initial.angle), true);
+      };
+      const auto radius = [](const SceneBody& body) {
+        double r = 0.0;
+        for (const Vec2& v : body.outline) r = std::max(r, v.norm());
+        return r;
+      };
+      // A hinge in a gap between two hulls is a link; one farther from both than the
+      // smaller hull's own size is more likely a point given in a body's frame.
+      const double gap = std::min(outside(a), outside(b));
+      if (gap > std::max(dx, std::min(radius(a), radius(b))))
+        scene.warnings.push_back(key + ".point: " + point_text(jc.point) + " lies " + brief(gap) + " m outside both '" +
+                                 jc.bodies[0] + "' and '" + jc.bodies[1] + "', farther than the smaller one's size; "
+                                 "the hinge joins them through rigid arms (the point is in the world frame)");
+    }
     try {
       scene.joints.push_back(attach_joint(*world, *body_of(jc.bodies[0]).model, *body_of(jc.bodies[1]).model, jc));
     } catch (const std::invalid_argument& e) {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <stdexcept>
 
 #include "bodies/elastic_catenary.h"
 #include "bodies/lumped_mass_line.h"
@@ -182,6 +183,15 @@ TEST(LumpedMassLine, RestoreThenPullRepeatsThePullBitForBit) {
   EXPECT_EQ(first_tensions.fairlead, line.tensions().fairlead);
   EXPECT_EQ(first_tensions.anchor, line.tensions().anchor);
   EXPECT_THROW(line.restore(SavedState{{1.0, 2.0}}), std::invalid_argument);
+}
+
+TEST(LumpedMassLine, AFairleadBelowTheSeabedIsRefused) {
+  // The seabed is the floor at the anchor's height (eq. 30); without one the line may hang
+  // below its anchor.
+  LumpedLineProperties p = reference_line();
+  EXPECT_THROW(LumpedMassLine(p, {}, Vec2(0.0, 0.1), Vec2(0.3, 0.0)), std::invalid_argument);
+  p.seabed = false;
+  EXPECT_NO_THROW(LumpedMassLine(p, {}, Vec2(0.0, 0.1), Vec2(0.3, 0.0)));
 }
 
 TEST(LumpedMassLine, SubmergedWeightIsMassLessDisplacedWater) {

@@ -240,6 +240,13 @@ TEST(CaseWaves, WaveBeyondStokesSecondOrderIsRefused) {
                                  "depth: 0.1}\n",
                       "waves.maker.height", 8, "outside Stokes second order"));
 }
+TEST(CaseWaves, SecondOrderPistonPastItsValidityIsRefused) {
+  // d = 0.1 m, T = 4 s, H = 0.02 m: H/L = 0.005, far from breaking, but the Ursell number
+  // H L^2/d^3 = 310 is far beyond Madsen's 8 pi^2/3 (and a2/a1 = 2.9 > 1/4).
+  EXPECT_TRUE(refused(kMinimal + "waves:\n  maker: {type: piston, theory: second_order, height: 0.02, period: 4, "
+                                 "depth: 0.1}\n",
+                      "waves.maker.height", 8, "Madsen's correction needs HL²/d³ < 8π²/3"));
+}
 TEST(CaseWaves, FlapHingeAtOrAboveTheSurfaceIsRefused) {
   EXPECT_TRUE(refused(kMinimal + "waves:\n  maker: {type: flap, hinge_depth: 0.5, height: 0.05, period: 1, "
                                  "depth: 0.5}\n",

@@ -108,6 +108,66 @@ TEST(SceneMoorings, SubIterationsRestoreALumpedLineSoTheStepIsTheUninterruptedOn
   EXPECT_GT(once.moorings[0]->tensions().fairlead, 0.0);
 }
 
+bool warned(const Scene& scene, const std::string& start, const std::string& text) {
+  return std::any_of(scene.warnings.begin(), scene.warnings.end(), [&](const std::string& w) {
+    return w.rfind(start, 0) == 0 && w.find(text) != std::string::npos;
+  });
+}
+
+// The box's left fairlead (-0.15, -0.1) is at (1.35, 0.3) in the world.
+const std::string kCatenaryTo = "moorings:\n  - {name: m, type: catenary, body: box, fairlead: [-0.15, -0.1], "
+                                "length: 1.0, EA: 1.0e4, mass_per_length: 0.1, anchor: ";
+const std::string kLumpedTo = "moorings:\n  - {name: m, type: lumped, body: box, fairlead: [-0.15, -0.1], "
+                              "length: 1.0, EA: 1.0e4, mass_per_length: 0.1, segments: 8, anchor: ";
+
+TEST(SceneMoorings, LinesOnASeabedWithTheirFairleadBelowTheAnchorAreRefused) {
+  // The seabed is the floor through the anchor (method.md §9): a fairlead beneath it has no
+  // catenary (found when the scene is built, not at the first substep) and would drag a
+  // lumped line's end node through the floor.
+  EXPECT_TRUE(scene_refused(kFloatingBox + kCatenaryTo + "[0.8, 0.5]}\n", "moorings.0", "below the seabed"));
+  EXPECT_TRUE(scene_refused(kFloatingBox + kCatenaryTo + "[0.8, 0.5]}\n", "moorings.0", "needs seabed: false"));
+  EXPECT_TRUE(scene_refused(kFloatingBox + kLumpedTo + "[0.8, 0.5]}\n", "moorings.0", "below the seabed"));
+  // Without a seabed the line simply hangs below its anchor.
+  const Scene hanging = scene_of(kFloatingBox + kCatenaryTo + "[0.8, 0.5], seabed: false}\n");
+  EXPECT_EQ(hanging.moorings.size(), 1u);
+  EXPECT_EQ(scene_of(kFloatingBox + kLumpedTo + "[0.8, 0.5], seabed: false}\n").moorings.size(), 1u);
+}
+
+TEST(SceneMoorings, ALineThatFloatsIsRefusedAsACatenary) {
+  // Diameter 0.02 m displaces 0.31 kg/m of water, more than the line's 0.1 kg/m.
+  EXPECT_TRUE(scene_refused(kFloatingBox + kCatenaryTo + "[0.8, 0.0], diameter: 0.02}\n", "moorings.0",
+                            "positive submerged weight"));
+}
+
+TEST(SceneMoorings, ALineStartingFarStretchedIsWarnedAbout) {
+  // Chord from (0.5, 0) to (1.35, 0.3): 0.9014 m over a 0.8 m line, 12.67 % strain.
+  std::string yaml = kFloatingBox + kCatenaryTo + "[0.5, 0.0]}\n";
+  yaml.replace(yaml.find("length: 1.0"), 11, "length: 0.8");
+  const Scene scene = scene_of(yaml);
+  EXPECT_TRUE(warned(scene, "moorings.0.length: ", "12.67 % longer than the unstretched line 'm'"));
+  // A slack line is not warned about.
+  EXPECT_FALSE(warned(scene_of(kFloatingBox + kCatenaryTo + "[0.5, 0.0]}\n"), "moorings.0.length", ""));
+}
+
+TEST(SceneMoorings, ASeabedLineAnchoredAboveTheFloorIsWarnedAbout) {
+  const Scene scene = scene_of(kFloatingBox + kCatenaryTo + "[0.8, 0.2]}\n");
+  EXPECT_TRUE(warned(scene, "moorings.0.anchor: ", "puts its seabed at the anchor's height y = 0.2"));
+  EXPECT_FALSE(warned(scene_of(kFloatingBox + kCatenaryTo + "[0.8, 0.2], seabed: false}\n"), "moorings.0.anchor", ""));
+  EXPECT_FALSE(warned(scene_of(kFloatingBox + kCatenaryTo + "[0.8, 0.0]}\n"), "moorings.0.anchor", ""));
+}
+
+TEST(SceneJoints, AHingePointFarFromBothBodiesIsWarnedAbout) {
+  const std::string bodies = kTank + R"(bodies:
+  - {name: a, shape: {box: {width: 0.3, height: 0.1}}, density: 500, position: [1.0, 0.4]}
+  - {name: b, shape: {box: {width: 0.3, height: 0.1}}, density: 500, position: [1.4, 0.4]}
+joints:
+)";
+  // 0.25 m above the hulls (say, a point given in a body's frame by mistake).
+  const Scene far = scene_of(bodies + "  - {type: hinge, bodies: [a, b], point: [1.2, 0.7]}\n");
+  EXPECT_TRUE(warned(far, "joints.0.point: [1.2, 0.7] lies 0.2", "outside both 'a' and 'b'"));
+  EXPECT_FALSE(warned(scene_of(bodies + "  - {type: hinge, bodies: [a, b], point: [1.2, 0.4]}\n"), "joints.0", ""));
+}
+
 TEST(SceneJoints, HingeAndLockAreBuiltAndDescribed) {
   const Scene scene = scene_of(kTank + R"(bodies:
   - {name: a, shape: {box: {width: 0.3, height: 0.1}}, density: 500, position: [1.0, 0.4]}
