@@ -103,7 +103,7 @@ double flap_height_to_stroke(double kd, double hinge_ratio = 0.0);
 
 /// Madsen's (1971) second-order piston correction (eq. 37): the amplitude e₂ of the extra
 /// paddle motion e₂ sin 2ωt, added to (S/2) sin ωt, that cancels the free second harmonic a
-/// sinusoidal piston radiates: e₂ = H²/(39d) (3 cosh kd/sinh³ kd − 2/m₁), m₁ = H/S.
+/// sinusoidal piston radiates: e₂ = H²/(32d) (3 cosh kd/sinh³ kd − 2/m₁), m₁ = H/S.
 double madsen_second_order_amplitude(double height, double kd, double depth);
 
 /// A function of time with its first two derivatives.

@@ -319,7 +319,7 @@ TEST(Biesel, FlapWithRaisedHingeMatchesTheBieselIntegral) {
 // ---- Madsen correction, eq. (37) ----
 
 TEST(Madsen, SecondOrderAmplitudeIsThePublishedFormula) {
-  // references.md §6: e₂ = H²/(39d)(3 cosh kd/sinh³ kd − 2/m₁), m₁ = H/S of eq. (35),
+  // references.md §6: e₂ = H²/(32d)(3 cosh kd/sinh³ kd − 2/m₁), m₁ = H/S of eq. (35),
   // evaluated here in its printed form. Same formula, so round-off only (1e-12 relative).
   for (double kd : {0.5, 1.298, 2.0}) {
     const double H = 0.1, d = 0.4;
