@@ -1,7 +1,6 @@
 // Moorings as per-substep force elements on Bullet bodies; see mooring.h.
 #include "bodies/mooring.h"
 
-#include <cmath>
 #include <stdexcept>
 #include <utility>
 
@@ -24,22 +23,10 @@ std::unique_ptr<MooringLine> make_spring(const MooringConfig& c, const MooringEn
 }
 
 std::unique_ptr<MooringLine> make_catenary(const MooringConfig& c, const MooringEnvironment& env,
-                                           const Vec2& fairlead_world) {
+                                           const Vec2&) {
   const ElasticCatenaryLine line{c.length, submerged_weight(c.mass_per_length, c.diameter, env),
                                  c.EA, c.seabed};
-  auto made = std::make_unique<QuasiStaticCatenaryLine>(line, c.anchor);
-  // Solved once where the fairlead starts, so that a geometry the catenary cannot take (a
-  // fairlead below the seabed) is refused with the case, not at the first substep.
-  const Vec2 chord = fairlead_world - c.anchor;
-  try {
-    solve_elastic_catenary(line, std::abs(chord.x()), chord.y());
-  } catch (const std::exception& e) {
-    throw std::invalid_argument(std::string("the line cannot hang from where its fairlead starts: ") +
-                                e.what() + (c.seabed && chord.y() < 0.0
-                                                ? " (a line hanging below its anchor needs seabed: false)"
-                                                : ""));
-  }
-  return made;
+  return std::make_unique<QuasiStaticCatenaryLine>(line, c.anchor);
 }
 
 std::unique_ptr<MooringLine> make_lumped(const MooringConfig& c, const MooringEnvironment& env,
@@ -133,10 +120,23 @@ std::unique_ptr<Mooring> attach_mooring(BulletWorld& world, BodyModel& body,
                                 ": the line's gravity differs from the Bullet world's");
   btRigidBody* rigid = bullet->bullet_body();
   const btTransform& pose = rigid->getCenterOfMassTransform();
-  const Vec2 fairlead_world =
-      planar(pose.getOrigin() + pose.getBasis() * to_bullet(config.fairlead));
-  return std::make_unique<Mooring>(config.name, world, rigid, config.fairlead,
-                                   make_mooring_line(config, environment, fairlead_world));
+  const btVector3 arm = pose.getBasis() * to_bullet(config.fairlead);
+  const Vec2 fairlead_world = planar(pose.getOrigin() + arm);
+  const Vec2 fairlead_velocity =
+      planar(rigid->getLinearVelocity() + rigid->getAngularVelocity().cross(arm));
+  std::unique_ptr<MooringLine> line = make_mooring_line(config, environment, fairlead_world);
+  // One pull over an empty substep (h = 0: a lumped line's nodes do not move): the tensions
+  // of the initial state, for the t = 0 row of moorings.csv, and a geometry the line cannot
+  // take (a catenary's fairlead below its seabed) refused with the case, not at the first
+  // substep.
+  try {
+    line->pull(0.0, fairlead_world, fairlead_velocity);
+  } catch (const std::exception& e) {
+    const bool below = config.seabed && fairlead_world.y() < config.anchor.y();
+    throw std::invalid_argument(where_of(config) + ": the line cannot hang from where its fairlead starts: " +
+                                e.what() + (below ? " (a line hanging below its anchor needs seabed: false)" : ""));
+  }
+  return std::make_unique<Mooring>(config.name, world, rigid, config.fairlead, std::move(line));
 }
 
 }  // namespace isphbs

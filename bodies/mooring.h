@@ -70,7 +70,10 @@ std::unique_ptr<MooringLine> make_mooring_line(const MooringConfig& config,
 
 /// A mooring on `body`, which must be a BulletBody of `world` (rigid, prescribed or fixed:
 /// the latter two feel nothing, but their lines still report tensions). The environment's
-/// gravity must be the world's.
+/// gravity must be the world's. The line is pulled once over an empty substep at the
+/// fairlead's initial position and velocity, so that tensions() is the initial state's;
+/// what that pull throws (a catenary that cannot reach, a fairlead below its seabed) is
+/// rethrown as std::invalid_argument prefixed by config.key_path.
 std::unique_ptr<Mooring> attach_mooring(BulletWorld& world, BodyModel& body,
                                         const MooringConfig& config,
                                         const MooringEnvironment& environment);

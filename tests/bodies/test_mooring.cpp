@@ -6,10 +6,13 @@
 
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "bodies/bullet_world.h"
 #include "bodies/catenary_line.h"
+#include "bodies/elastic_catenary.h"
 #include "bodies/mass_properties.h"
 #include "bodies/mooring.h"
 #include "bodies/rigid_body.h"
@@ -195,6 +198,59 @@ TEST(CatenaryMooring, AppliesMinusHMinusVAtTheFairleadEverySubstep) {
               1.0e-5 * force.norm() * 0.25 * coupled_dt / inertia);
   EXPECT_DOUBLE_EQ(scene.mooring->tensions().fairlead, s.fairlead_tension);
   EXPECT_DOUBLE_EQ(scene.mooring->tensions().anchor, s.horizontal_tension);
+}
+
+TEST(Mooring, TensionsBeforeTheFirstStepAreTheInitialStates) {
+  // moorings.csv's first row is written before any substep: attach_mooring pulls each line
+  // once over an empty substep, so a spring reports k (ℓ − L) and a catenary its solution
+  // at the initial fairlead, not zero.
+  const BodyConfig config = box(40.0, 0.5, {"x", "y", "rz"});
+  const MooredBox sprung(config, spring(50.0, 0.0, 0.3, Vec2(0.3, 0.4)));  // ℓ = 0.5 m
+  EXPECT_DOUBLE_EQ(sprung.mooring->tensions().fairlead, 50.0 * (0.5 - 0.3));
+  MooringConfig line;
+  line.name = "cat";
+  line.type = "catenary";
+  line.body = "box";
+  line.fairlead = {-0.2, -0.1};
+  line.anchor = {0.5, 0.0};  // span 0.3 m, height 0.3 m
+  line.length = 0.5;
+  line.mass_per_length = 0.0607;
+  line.diameter = 3.656e-3;
+  line.EA = 2.9e3;
+  const Vec2 g(0.0, -9.81);
+  const MooredBox hanging(config, line, g);
+  const double w = submerged_weight(0.0607, 3.656e-3, {1000.0, g});
+  const CatenarySolution s = solve_elastic_catenary({0.5, w, 2.9e3, true}, 0.3, 0.3);
+  // The fairlead comes back from Bullet's transform with round-off, and Newton stops at a
+  // residual of 1e-11 L: 1e-9 relative (as in test_elastic_catenary.cpp).
+  EXPECT_NEAR(hanging.mooring->tensions().fairlead, s.fairlead_tension, 1e-9 * s.fairlead_tension);
+  EXPECT_NEAR(hanging.mooring->tensions().anchor, s.horizontal_tension, 1e-9 * s.fairlead_tension);
+}
+
+TEST(Mooring, ACatenaryFairleadBelowItsSeabedIsRefusedWhenAttached) {
+  BodyConfig config = box(40.0, 0.5, {"x", "y", "rz"});
+  MooringConfig line;
+  line.name = "cat";
+  line.type = "catenary";
+  line.body = "box";
+  line.key_path = "moorings.3";
+  line.fairlead = {-0.2, -0.1};  // at y = 0.3
+  line.anchor = {0.5, 0.35};
+  line.length = 0.5;
+  line.mass_per_length = 0.0607;
+  line.EA = 2.9e3;
+  const Vec2 g(0.0, -9.81);
+  try {
+    MooredBox scene(config, line, g);
+    ADD_FAILURE() << "attached";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind("moorings.3: the line cannot hang from where its fairlead starts", 0), 0u) << what;
+    EXPECT_NE(what.find("below the seabed"), std::string::npos) << what;
+    EXPECT_NE(what.find("needs seabed: false"), std::string::npos) << what;
+  }
+  line.seabed = false;
+  EXPECT_NO_THROW(MooredBox(config, line, g));
 }
 
 /// The references.md §5 line (DualSPHysics/MoorDyn example) in 10 segments, anchored
