@@ -25,3 +25,15 @@ add_custom_target(bless
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bless.sh ${CMAKE_BINARY_DIR}
   DEPENDS regression_coupled isphbs USES_TERMINAL
   COMMENT "Re-running the coupled regression cases and rewriting their stored references")
+
+# Issue #4's moorings, joints and bad input: lines against the elastic catenary, locked
+# pontoons against the single box they form, bad moorings/joints/waves through the CLI.
+add_executable(regression_moorings test_moorings_joints.cpp)
+target_link_libraries(regression_moorings PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_include_directories(regression_moorings PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(regression_moorings PRIVATE
+  ISPHBS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ISPHBS_BINARY="$<TARGET_FILE:isphbs>"
+  ISPHBS_RUN_DIR="${CMAKE_CURRENT_BINARY_DIR}/runs")
+add_dependencies(regression_moorings isphbs)
+gtest_discover_tests(regression_moorings PROPERTIES LABELS regression TIMEOUT 600
+                     ENVIRONMENT OMP_WAIT_POLICY=passive DISCOVERY_TIMEOUT 60)
