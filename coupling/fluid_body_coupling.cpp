@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <stdexcept>
 
 #include <Eigen/LU>
 
@@ -35,6 +36,31 @@ FluidBodyCoupling::FluidBodyCoupling(const CouplingConfig& config, Scene& scene)
     loads_[b] = pressure_load(scene.particles, static_cast<int>(b), scene.bodies[b].initial.position);
   last_acceleration_ = bodies_.accelerations();
   last_change_ = Eigen::VectorXd::Zero(bodies_.dofs());
+}
+
+CouplingState FluidBodyCoupling::state() const {
+  return CouplingState{loads_, added_mass_, steps_, added_mass_age_, added_mass_pose_,
+                       last_acceleration_, last_change_, growing_oscillation_, warned_added_mass_};
+}
+
+void FluidBodyCoupling::restore(const CouplingState& s) {
+  const Eigen::Index n = bodies_.dofs();
+  const bool fits = s.loads.size() == loads_.size() && s.last_acceleration.size() == n && s.last_change.size() == n &&
+                    (s.added_mass.size() == 0 || (s.added_mass.rows() == n && s.added_mass.cols() == n)) &&
+                    (s.added_mass_pose.empty() || s.added_mass_pose.size() == bodies_.free_bodies().size());
+  if (!fits)
+    throw std::invalid_argument("coupling state: saved for " + std::to_string(s.loads.size()) + " bodies and " +
+                                std::to_string(s.last_acceleration.size()) + " dofs, this scene has " +
+                                std::to_string(loads_.size()) + " and " + std::to_string(n));
+  loads_ = s.loads;
+  added_mass_ = s.added_mass;
+  steps_ = s.steps;
+  added_mass_age_ = s.added_mass_age;
+  added_mass_pose_ = s.added_mass_pose;
+  last_acceleration_ = s.last_acceleration;
+  last_change_ = s.last_change;
+  growing_oscillation_ = s.growing_oscillation;
+  warned_added_mass_ = s.warned_added_mass;
 }
 
 std::string FluidBodyCoupling::scheme() const {

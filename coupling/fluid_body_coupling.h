@@ -24,6 +24,20 @@ struct CouplingReport {
   std::string instability;  ///< non-empty: the explicit scheme diverges, and why
 };
 
+/// What a coupling carries from one step to the next (checkpoints): the last loads, the
+/// added-mass operator with its age and the pose it was formed at (it is re-formed on a
+/// schedule, so a restart must know when it is due), and the explicit-divergence watch.
+/// The body states of sub-iterations (BodySet::save) are taken afresh at every step.
+struct CouplingState {
+  std::vector<BodyLoad> loads;
+  Eigen::MatrixXd added_mass;
+  long steps = 0, added_mass_age = 0;
+  std::vector<Vec2> added_mass_pose;
+  Eigen::VectorXd last_acceleration, last_change;
+  int growing_oscillation = 0;
+  bool warned_added_mass = false;
+};
+
 class FluidBodyCoupling {
  public:
   FluidBodyCoupling(const CouplingConfig& config, Scene& scene);
@@ -36,6 +50,11 @@ class FluidBodyCoupling {
   std::string scheme() const;
   /// The last added-mass operator (empty before it is first needed).
   const Eigen::MatrixXd& added_mass() const { return added_mass_; }
+
+  CouplingState state() const;
+  /// Restores a state() of a coupling of the same scene; throws std::invalid_argument when
+  /// the number of bodies or dofs differs.
+  void restore(const CouplingState& state);
 
  private:
   void advance_bodies_explicit(double t, double dt);

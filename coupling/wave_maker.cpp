@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "fluid/wall_particles.h"
 
@@ -54,6 +55,15 @@ void PaddleWall::reindex(std::span<const std::size_t> order, std::size_t old_siz
     if (i >= old_size || new_index[i] < 0) throw std::logic_error("PaddleWall::reindex: a paddle particle was removed");
     i = static_cast<std::size_t>(new_index[i]);
   }
+}
+
+void PaddleWall::restore_indices(const std::vector<std::size_t>& indices, std::size_t particle_count) {
+  if (indices.size() != index_.size())
+    throw std::invalid_argument("paddle: saved with " + std::to_string(indices.size()) + " particles, this one has " +
+                                std::to_string(index_.size()));
+  for (std::size_t i : indices)
+    if (i >= particle_count) throw std::invalid_argument("paddle: a saved particle index is out of range");
+  index_ = indices;
 }
 
 }  // namespace isphbs

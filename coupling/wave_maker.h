@@ -37,6 +37,13 @@ class PaddleWall {
   /// After particles.reorder(order) of a set that had `old_size` particles.
   void reindex(std::span<const std::size_t> order, std::size_t old_size);
 
+  /// The particle index of each paddle particle, in the order they were built: all the
+  /// state a paddle carries (its motion is a function of time), for checkpoints.
+  const std::vector<std::size_t>& particle_indices() const { return index_; }
+  /// Restores particle_indices() of a paddle of the same case; throws std::invalid_argument
+  /// for another count or an index not below `particle_count`.
+  void restore_indices(const std::vector<std::size_t>& indices, std::size_t particle_count);
+
  private:
   PaddleMotion motion_;
   PaddleType type_;

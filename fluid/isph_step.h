@@ -71,6 +71,11 @@ class IsphStep {
 
   const FluidParameters& parameters() const { return params_; }
   const PhaseTimes& times() const { return times_; }
+  /// Continues the phase clocks of an earlier session (restart). Nothing else carries from
+  /// one step to the next: begin_step rebuilds neighbours, gradients, the PPE and its
+  /// preconditioner or factors from the particles, and warm-starts the solve from their
+  /// pressure, so a restored ParticleSet is all a restarted step needs.
+  void restore_times(const PhaseTimes& times) { times_ = times; }
   /// Number density σ₀ of a full lattice support, the reference of the relaxation source.
   double reference_density() const { return sigma0_; }
 
