@@ -165,6 +165,36 @@ void CsvTable::row(std::span<const CsvCell> cells) {
   if (!out_) throw std::runtime_error(path_.string() + ": write failed");
 }
 
+void drop_rows_after(const std::filesystem::path& path, double time) {
+  if (!std::filesystem::exists(path)) return;
+  std::ifstream in(path, std::ios::binary);
+  std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  std::string kept;
+  std::size_t start = 0;
+  bool header = true;
+  for (std::size_t end; (end = content.find('\n', start)) != std::string::npos; start = end + 1) {
+    const std::string_view line(content.data() + start, end - start + 1);  // with its newline
+    if (!header) {
+      // Rows are in time order; the first later one ends what is kept.
+      const auto first = split_line(line.substr(0, line.find_first_of(",\r\n")));
+      const auto t = first && !first->empty() ? parse_number(first->front()) : std::nullopt;
+      if (!t || *t > time) break;
+    }
+    kept += line;
+    header = false;
+  }
+  std::filesystem::path temporary = path;
+  temporary += ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    out << kept;
+    out.close();
+    if (!out) throw std::runtime_error(temporary.string() + ": cannot write");
+  }
+  std::filesystem::rename(temporary, path);
+}
+
 std::size_t CsvColumns::rows() const {
   return numbers.empty() ? 0 : numbers.begin()->second.size();
 }

@@ -68,6 +68,12 @@ class CsvTable {
   std::ofstream out_;
 };
 
+/// Keeps the header of a table written by CsvTable and the rows whose first cell (time) is
+/// not later than `time`; drops the rest, a last row cut short by a kill included, and
+/// rewrites the file atomically. A missing file stays missing. A restart discards this way
+/// what its run wrote after the checkpoint it continues from.
+void drop_rows_after(const std::filesystem::path& path, double time);
+
 /// A table read whole, column by column.
 struct CsvColumns {
   std::vector<std::string> names;  ///< header order

@@ -207,6 +207,12 @@ void SnapshotWriter::read_index() {
 
   for (const std::string& name : names) {
     H5::Group group = snapshots.openGroup(name);
+    if (!group.attrExists("time") || !link_exists(group, "position")) {
+      // Cut short by a kill before the flush that completes a snapshot: not one.
+      group.close();
+      snapshots.unlink(name);
+      continue;
+    }
     Entry entry{name, 0.0, 0, {}};
     group.openAttribute("time").read(H5::PredType::NATIVE_DOUBLE, &entry.time);
     hsize_t dims[2] = {0, 0};
@@ -216,7 +222,21 @@ void SnapshotWriter::read_index() {
       if (link_exists(group, std::string(f.name))) entry.fields.emplace_back(f.name);
     index_.push_back(std::move(entry));
   }
-  if (!names.empty()) next_number_ = std::stoull(names.back()) + 1;
+  next_number_ = index_.empty() ? 0 : std::stoull(index_.back().group) + 1;
+}
+
+void SnapshotWriter::discard_after(double time) {
+  const auto later = [&](const Entry& e) { return e.time > time; };
+  try {
+    for (const Entry& e : index_)
+      if (later(e)) h5_->file.unlink("/snapshots/" + e.group);
+    h5_->file.flush(H5F_SCOPE_GLOBAL);
+  } catch (const H5::Exception& error) {
+    rethrow(h5_path_, error);
+  }
+  std::erase_if(index_, later);
+  next_number_ = index_.empty() ? 0 : std::stoull(index_.back().group) + 1;
+  write_xdmf();
 }
 
 std::size_t SnapshotWriter::write(double time, const ParticleSet& particles) {

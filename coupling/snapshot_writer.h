@@ -26,7 +26,8 @@ class SnapshotWriter {
   enum class Mode {
     create,  ///< start a new particles.h5, replacing any earlier one
     append,  ///< reopen particles.h5 (restart) and continue its numbering; a missing
-             ///< file is started afresh
+             ///< file is started afresh, a snapshot group a kill left without its time
+             ///< or positions is removed
   };
 
   /// `fields` are names from output.fields: velocity, pressure, free_surface, normal;
@@ -43,6 +44,11 @@ class SnapshotWriter {
   /// particles.h5 to disk and replaces particles.xdmf atomically, so that both stay readable
   /// if the process is killed afterwards. Returns the snapshot's number (its group name).
   std::size_t write(double time, const ParticleSet& particles);
+
+  /// Removes the snapshots later than `time` — what a run wrote after the checkpoint that a
+  /// restart continues from — and rewrites particles.xdmf; numbering continues after the
+  /// last snapshot kept. (HDF5 does not give the space back: the file keeps its size.)
+  void discard_after(double time);
 
   /// Snapshots in the file, those found on reopening in append mode included.
   std::size_t snapshot_count() const { return index_.size(); }
