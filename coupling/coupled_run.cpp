@@ -2,22 +2,23 @@
 
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <fstream>
-#include <limits>
+#include <optional>
 #include <span>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
-#include <omp.h>
 
-#include "coupling/body_outline.h"
-#include "coupling/csv_table.h"
+#include "coupling/checkpoint.h"
+#include "coupling/checkpoint_file.h"
 #include "coupling/fluid_body_coupling.h"
-#include "coupling/reference_error.h"
 #include "coupling/run_directory.h"
 #include "coupling/run_measures.h"
-#include "coupling/snapshot_writer.h"
+#include "coupling/run_outputs.h"
+#include "coupling/run_state.h"
+#include "coupling/run_summary.h"
 #include "fluid/isph_step.h"
 
 namespace isphbs {
@@ -31,22 +32,6 @@ constexpr double lost_fraction_limit = 0.01;
 constexpr double viscous_limit = 0.125, acceleration_limit = 0.25;
 /// Steps between reorderings of the particles by cell, for memory locality.
 constexpr int reorder_interval = 50;
-
-struct StepStats {
-  long steps = 0;
-  long ppe_iterations = 0;
-  int ppe_iterations_max = 0;
-  int ppe_failures = 0;
-  int direct_fallbacks = 0;
-  double dt_min = std::numeric_limits<double>::infinity(), dt_sum = 0.0;
-  long lost = 0;
-  std::map<std::string, long> limit_count;
-};
-
-struct BodyExtremes {
-  Vec2 min_disp = Vec2::Zero(), max_disp = Vec2::Zero();
-  double min_rot = 0.0, max_rot = 0.0;
-};
 
 std::string format_time(double s) {
   char buf[32];
@@ -81,122 +66,75 @@ long remove_escaped(Scene& scene, const Vec2& lo, const Vec2& hi) {
   return removed;
 }
 
+/// Checkpoints are written at output steps: the first at or after each multiple of
+/// output.checkpoint_interval, and the last step of a run that ends well (so that it can be
+/// extended with --restart and a later time.end). At an output step every output up to t
+/// is written, so a restart keeps exactly the rows and snapshots up to the checkpoint.
+bool checkpoint_due(const CaseConfig& c, const RunState& run, bool last_step) {
+  const double interval = c.output.checkpoint_interval;
+  if (!(interval > 0.0)) return false;
+  return last_step || run.t >= static_cast<double>(run.next_checkpoint) * interval - 1e-9 * c.time.output_interval;
+}
+
 }  // namespace
 
 RunOutcome run_case(const LoadedCase& loaded, Scene scene, const RunOptions& opt) {
   const CaseConfig& c = loaded.config;
   ParticleSet& ps = scene.particles;
   const FluidParameters& fp = scene.fluid;
-  const double h = fp.h(), dx = fp.dx;
-  const double g_norm = fp.gravity.norm();
+  const double h = fp.h();
 
   const auto dir = prepare_run_directory(opt.out_dir);
-  { std::ofstream(dir / "case.yaml") << loaded.resolved_yaml; }
-
-  // Outputs: only what the case declares.
-  SnapshotWriter snapshots(dir, c.output.fields);
-  std::unique_ptr<CsvTable> bodies_csv, moorings_csv, gauges_csv, probes_csv;
-  if (!scene.bodies.empty())
-    bodies_csv = std::make_unique<CsvTable>(dir / "bodies.csv", std::vector<std::string>{
-        "time", "body", "x", "y", "angle", "vx", "vy", "omega", "fx", "fy", "mz", "coupling_iterations"});
-  if (!scene.moorings.empty())
-    moorings_csv = std::make_unique<CsvTable>(dir / "moorings.csv", std::vector<std::string>{
-        "time", "line", "tension_fairlead", "tension_anchor"});
-  std::vector<std::string> cols{"time"};
-  for (const auto& g : c.gauges) cols.push_back(g.name);
-  if (!c.gauges.empty()) gauges_csv = std::make_unique<CsvTable>(dir / "gauges.csv", cols);
-  cols = {"time"};
-  for (const auto& p : c.probes) cols.push_back(p.name);
-  if (!c.probes.empty()) probes_csv = std::make_unique<CsvTable>(dir / "probes.csv", cols);
-  std::map<std::string, int> body_index;
-  for (std::size_t b = 0; b < scene.bodies.size(); ++b) body_index[scene.bodies[b].name] = static_cast<int>(b);
-  bool wants_front = false, wants_column = false;
-  for (const auto& r : c.references) {
-    wants_front = wants_front || r.quantity == "front";
-    wants_column = wants_column || r.quantity == "column_height";
+  {
+    // A restart may have changed time.end; the file is what this run continues with.
+    std::ofstream(dir / "case.yaml.tmp") << loaded.resolved_yaml;
+    std::filesystem::rename(dir / "case.yaml.tmp", dir / "case.yaml");
   }
 
   IsphStep fluid(fp);
-  fluid.detect_free_surface(ps);
-  const double area0 = fluid_area(ps, fp, fluid.reference_density());
-  const double energy0 = fluid_energy(ps, fp);
-  const std::size_t fluid0 = ps.count(Kind::fluid);
-
   FluidBodyCoupling coupling(c.coupling, scene);
   CouplingReport coupled;
-  long coupling_iterations = 0, coupling_unconverged = 0, coupling_extra_solves = 0, coupling_ppe_iterations = 0;
-  std::vector<BodyExtremes> extremes(scene.bodies.size());
+  RunState run;
+  if (opt.restart) {
+    restore_checkpoint(*opt.restart, scene, fluid, coupling, run);
+  } else {
+    fluid.detect_free_surface(ps);
+    run.area0 = fluid_area(ps, fp, fluid.reference_density());
+    run.energy0 = fluid_energy(ps, fp);
+    run.fluid0 = ps.count(Kind::fluid);
+    run.extremes.resize(scene.bodies.size());
+    for (const auto& b : scene.bodies) run.max_speed = std::max(run.max_speed, b.initial.velocity.norm());
+  }
+  // Outputs: only what the case declares; on a restart, continued from the checkpoint.
+  RunOutputs outputs(dir, c, scene, opt.restart ? std::optional<double>(run.t) : std::nullopt, scene.warnings);
 
-  RecordedSeries recorded;
-  StepStats stats;
-  double t = 0.0;
+  StepStats& stats = run.stats;
+  double& t = run.t;
   const double t_end = c.time.end;
   RunOutcome outcome;
   const auto wall0 = Clock::now();
-  const auto wall_seconds = [&] { return std::chrono::duration<double>(Clock::now() - wall0).count(); };
-
-  auto write_output = [&](double time) {
-    snapshots.write(time, ps);
-    for (std::size_t b = 0; b < scene.bodies.size(); ++b) {
-      const BodyKinematics k = scene.bodies[b].model->kinematics();
-      bodies_csv->row(time, scene.bodies[b].name, k.position.x(), k.position.y(), k.angle, k.velocity.x(),
-                      k.velocity.y(), k.angular_velocity, coupling.loads()[b].force.x(), coupling.loads()[b].force.y(),
-                      coupling.loads()[b].moment, coupled.iterations);
-      recorded.add("body." + scene.bodies[b].name + ".x", time, k.position.x());
-      recorded.add("body." + scene.bodies[b].name + ".y", time, k.position.y());
-      recorded.add("body." + scene.bodies[b].name + ".angle", time, k.angle);
-    }
-    for (const auto& line : scene.moorings) {
-      const LineTensions tension = line->tensions();
-      moorings_csv->row(time, line->name(), tension.fairlead, tension.anchor);
-      recorded.add("mooring." + line->name() + ".tension_fairlead", time, tension.fairlead);
-    }
-    if (gauges_csv) {
-      std::vector<CsvCell> row{CsvCell(time)};
-      for (const auto& g : c.gauges) {
-        const double eta = surface_elevation(ps, g.x, dx, scene.still_water_level);
-        row.emplace_back(eta);
-        recorded.add("gauge." + g.name, time, eta);
-      }
-      gauges_csv->row(row);
-    }
-    if (probes_csv) {
-      std::vector<CsvCell> row{CsvCell(time)};
-      for (const auto& p : c.probes) {
-        Vec2 at = p.point;
-        if (p.body) {
-          const BodyKinematics k = scene.bodies[static_cast<std::size_t>(body_index.at(*p.body))].model->kinematics();
-          at = place_outline({p.point}, k.position, k.angle)[0];
-        }
-        const double pr = pressure_at(ps, at, fp);
-        row.emplace_back(pr);
-        recorded.add("probe." + p.name, time, pr);
-      }
-      probes_csv->row(row);
-    }
-  };
-  auto sample_every_step = [&](double time) {
-    if (wants_front) recorded.add("front", time, front_position(ps, dx));
-    if (wants_column) recorded.add("column_height", time, column_height(ps, dx));
+  const double wall_before = run.wall_seconds_before;  // earlier sessions of a restarted run
+  const auto wall_seconds = [&] { return wall_before + std::chrono::duration<double>(Clock::now() - wall0).count(); };
+  const auto write_output = [&](double time) {
+    outputs.write(time, scene, coupling.loads(), run.last_coupling_iterations, run.recorded);
   };
 
-  write_output(0.0);
-  sample_every_step(0.0);
-  long next_output = 1;
-  double max_speed = 0.0, max_accel = 0.0;
-  for (const auto& b : scene.bodies) max_speed = std::max(max_speed, b.initial.velocity.norm());
+  if (!opt.restart) {
+    write_output(0.0);
+    outputs.sample_every_step(0.0, ps, run.recorded);
+  }
 
   while (t < t_end * (1.0 - 1e-12)) {
     // Eq. (22): the time step and which limit set it.
     double dt = c.time.dt_max;
     std::string limit = "dt_max";
     auto limit_by = [&](double v, const char* name) { if (v < dt) { dt = v; limit = name; } };
-    if (max_speed > 0.0) limit_by(c.time.cfl * h / max_speed, "cfl");
+    if (run.max_speed > 0.0) limit_by(c.time.cfl * h / run.max_speed, "cfl");
     if (fp.viscosity > 0.0) limit_by(viscous_limit * h * h / fp.viscosity, "viscous");
-    if (max_accel > 0.0) limit_by(acceleration_limit * std::sqrt(h / max_accel), "acceleration");
+    if (run.max_accel > 0.0) limit_by(acceleration_limit * std::sqrt(h / run.max_accel), "acceleration");
     // Land on the next output time in equal steps: a sliver of a step would give an
     // impulsive pressure ∝ 1/Δt and a spurious acceleration that shrinks the next steps.
-    const double t_next_out = std::min(next_output * c.time.output_interval, t_end);
+    const double t_next_out = std::min(run.next_output * c.time.output_interval, t_end);
     const double remaining = t_next_out - t;
     if (remaining <= dt * (1.0 + 1e-9)) dt = remaining;
     else dt = remaining / std::ceil(remaining / dt);
@@ -209,10 +147,11 @@ RunOutcome run_case(const LoadedCase& loaded, Scene scene, const RunOptions& opt
     if (scene.paddle) scene.paddle->move(ps, t, dt);
     const StepReport r = coupling.advance(fluid, ps, t, dt, coupled);
     if (!scene.relaxation_zones.empty()) apply_relaxation(ps, scene.relaxation_zones, t + dt, dt);
-    coupling_iterations += coupled.iterations;
-    coupling_unconverged += !coupled.converged;
-    coupling_extra_solves += coupled.extra_solves;
-    coupling_ppe_iterations += coupled.ppe_iterations;
+    run.coupling.iterations += coupled.iterations;
+    run.coupling.unconverged += !coupled.converged;
+    run.coupling.extra_solves += coupled.extra_solves;
+    run.coupling.ppe_iterations += coupled.ppe_iterations;
+    run.last_coupling_iterations = coupled.iterations;
     t += dt;
     ++stats.steps;
     stats.ppe_iterations += r.solve.iterations;
@@ -220,13 +159,13 @@ RunOutcome run_case(const LoadedCase& loaded, Scene scene, const RunOptions& opt
     stats.ppe_iterations_max = std::max(stats.ppe_iterations_max, r.solve.iterations);
     stats.dt_min = std::min(stats.dt_min, dt);
     stats.dt_sum += dt;
-    max_speed = r.max_speed;
-    max_accel = r.max_acceleration;
+    run.max_speed = r.max_speed;
+    run.max_accel = r.max_acceleration;
 
     for (std::size_t b = 0; b < scene.bodies.size(); ++b) {
       const BodyKinematics k = scene.bodies[b].model->kinematics();
-      max_speed = std::max(max_speed, k.velocity.norm());
-      BodyExtremes& e = extremes[b];
+      run.max_speed = std::max(run.max_speed, k.velocity.norm());
+      BodyExtremes& e = run.extremes[b];
       const Vec2 d = k.position - scene.bodies[b].initial.position;
       e.min_disp = e.min_disp.cwiseMin(d);
       e.max_disp = e.max_disp.cwiseMax(d);
@@ -240,11 +179,11 @@ RunOutcome run_case(const LoadedCase& loaded, Scene scene, const RunOptions& opt
     else if (!coupled.instability.empty()) why << coupled.instability;
     else if (!r.solve.converged)
       why << "PPE did not converge (" << r.solve.iterations << " iterations, relative residual " << r.solve.residual << ")";
-    else if (max_speed * dt > h)
-      why << "particles move more than h in one step (|u|max = " << max_speed << " m/s): the flow is unstable";
+    else if (run.max_speed * dt > h)
+      why << "particles move more than h in one step (|u|max = " << run.max_speed << " m/s): the flow is unstable";
     if (why.str().empty()) {
       stats.lost += remove_escaped(scene, scene.domain_min, scene.domain_max);
-      if (stats.lost > lost_fraction_limit * static_cast<double>(fluid0))
+      if (stats.lost > lost_fraction_limit * static_cast<double>(run.fluid0))
         why << stats.lost << " fluid particles left the domain";
     }
     if (!why.str().empty()) {
@@ -261,94 +200,35 @@ RunOutcome run_case(const LoadedCase& loaded, Scene scene, const RunOptions& opt
       const std::vector<std::size_t> order(grid.cell_order().begin(), grid.cell_order().end());
       reorder_particles(scene, order);
     }
-    sample_every_step(t);
-    if (t >= t_next_out - 1e-9 * c.time.output_interval || t >= t_end * (1.0 - 1e-12)) {
+    outputs.sample_every_step(t, ps, run.recorded);
+    const bool last_step = t >= t_end * (1.0 - 1e-12);
+    if (t >= t_next_out - 1e-9 * c.time.output_interval || last_step) {
       write_output(t);
-      next_output = static_cast<long>(std::floor(t / c.time.output_interval + 0.5)) + 1;
+      run.next_output = static_cast<long>(std::floor(t / c.time.output_interval + 0.5)) + 1;
       if (!opt.quiet) {
         const double w = wall_seconds();
         std::fprintf(stderr, "[%s] t = %.4f / %.4f s  steps %ld  dt %.2e (%s)  PPE it %d  wall %s  ETA %s\n",
                      c.name.c_str(), t, t_end, stats.steps, dt, limit.c_str(), r.solve.iterations,
                      format_time(w).c_str(), format_time(w * (t_end - t) / t).c_str());
       }
+      if (checkpoint_due(c, run, last_step)) {
+        const double interval = c.output.checkpoint_interval;
+        run.next_checkpoint = static_cast<long>(std::floor((t + 1e-9 * c.time.output_interval) / interval)) + 1;
+        run.wall_seconds_before = wall_seconds();  // what a restart from here adds its own to
+        write_checkpoint(dir / "checkpoint.h5", capture_checkpoint(loaded, scene, fluid, coupling, run));
+      }
     }
+    if (opt.kill_after_steps > 0 && stats.steps == opt.kill_after_steps) std::raise(SIGKILL);
   }
 
-  // Summary.
   const double wall = wall_seconds();
-  nlohmann::ordered_json s;
-  s["name"] = c.name;
-  s["version"] = ISPHBS_VERSION;
-  s["status"] = outcome.status;
-  s["particles"] = {{"fluid", ps.count(Kind::fluid)},
-                    {"wall", ps.count(Kind::wall) + ps.count(Kind::body_wall)},
-                    {"dummy", ps.count(Kind::dummy) + ps.count(Kind::body_dummy)}};
-  s["threads"] = omp_get_max_threads();
-  s["steps"] = stats.steps;
-  s["simulated_time"] = t;
-  s["wall_time_s"] = wall;
-  const double particle_steps = static_cast<double>(stats.steps) * static_cast<double>(ps.size());
-  s["us_per_particle_step"] = particle_steps > 0 ? 1e6 * wall / particle_steps : 0.0;
-  const PhaseTimes& pt = fluid.times();
-  const double fluid_total = pt.total();
-  s["phase_seconds"] = {{"neighbours", pt.neighbours}, {"operators", pt.operators}, {"ppe_assembly", pt.ppe_assembly},
-                        {"ppe_solve", pt.ppe_solve}, {"rest_of_fluid_step", pt.rest},
-                        {"coupling_and_output", wall - fluid_total}};
-  s["ppe_share"] = wall > 0 ? (pt.ppe_assembly + pt.ppe_solve) / wall : 0.0;
-  s["ppe_iterations_mean"] = stats.steps > 0 ? static_cast<double>(stats.ppe_iterations) / stats.steps : 0.0;
-  s["ppe_iterations_max"] = stats.ppe_iterations_max;
-  s["ppe_failures"] = stats.ppe_failures;
-  s["ppe_direct_fallbacks"] = stats.direct_fallbacks;
-  s["dt_min"] = stats.steps > 0 ? stats.dt_min : 0.0;
-  s["dt_mean"] = stats.steps > 0 ? stats.dt_sum / stats.steps : 0.0;
-  s["dt_limits"] = stats.limit_count;
-  s["particles_lost"] = stats.lost;
-  double speed = 0.0;
-  for (std::size_t i = 0; i < ps.size(); ++i)
-    if (is_fluid(ps.kind[i])) speed = std::max(speed, ps.velocity[i].norm());
-  s["fluid_max_speed"] = speed;
-  const double area1 = fluid_area(ps, fp, fluid.reference_density());
-  s["volume_drift"] = area0 > 0 ? area1 / area0 - 1.0 : 0.0;
-  s["energy"] = {{"initial", energy0}, {"final", fluid_energy(ps, fp)}};
-  nlohmann::ordered_json bodies = nlohmann::ordered_json::array();
-  for (std::size_t b = 0; b < scene.bodies.size(); ++b) {
-    const BodyKinematics k = scene.bodies[b].model->kinematics();
-    const BodyExtremes& e = extremes[b];
-    bodies.push_back({{"name", scene.bodies[b].name},
-                      {"final", {{"x", k.position.x()}, {"y", k.position.y()}, {"angle", k.angle},
-                                 {"vx", k.velocity.x()}, {"vy", k.velocity.y()}, {"omega", k.angular_velocity}}},
-                      {"displacement_min", {e.min_disp.x(), e.min_disp.y()}},
-                      {"displacement_max", {e.max_disp.x(), e.max_disp.y()}},
-                      {"rotation_min", e.min_rot}, {"rotation_max", e.max_rot}});
-  }
-  s["bodies"] = bodies;
-  nlohmann::ordered_json refs = nlohmann::ordered_json::array();
-  for (const auto& ref : c.references) {
-    const ReferenceResult rr = evaluate_reference(ref, recorded, ps, fp.density, g_norm, scene.still_water_level, dx);
-    nlohmann::ordered_json j{{"name", rr.name}, {"quantity", rr.quantity}, {"samples", rr.samples}, {"pass", rr.pass}};
-    j["error"] = std::isfinite(rr.error) ? nlohmann::ordered_json(rr.error) : nlohmann::ordered_json(nullptr);
-    if (rr.tolerance) j["tolerance"] = *rr.tolerance;
-    if (!rr.note.empty()) j["note"] = rr.note;
-    refs.push_back(j);
-  }
-  s["references"] = refs;
-  s["warnings"] = scene.warnings;
-  s["coupling_scheme_used"] = coupling.scheme();
-  if (!scene.bodies.empty())
-    s["coupling"] = {{"iterations_mean", stats.steps > 0 ? static_cast<double>(coupling_iterations) / stats.steps : 0.0},
-                     {"unconverged_steps", coupling_unconverged},
-                     {"extra_ppe_solves", coupling_extra_solves},
-                     {"extra_ppe_iterations", coupling_ppe_iterations}};
-  {
-    std::ofstream f(dir / "summary.json.tmp");
-    f << s.dump(2) << '\n';
-  }
-  std::filesystem::rename(dir / "summary.json.tmp", dir / "summary.json");
+  const nlohmann::ordered_json s = run_summary(c, scene, fluid, coupling, run, outcome.status, wall);
+  write_summary(dir / "summary.json", s);
   if (!opt.quiet) {
     std::fprintf(stderr, "[%s] %s: %ld steps in %s, %.2f us/particle-step, PPE %.1f it/step\n", c.name.c_str(),
                  outcome.status.c_str(), stats.steps, format_time(wall).c_str(),
                  s["us_per_particle_step"].get<double>(), s["ppe_iterations_mean"].get<double>());
-    for (const auto& j : refs)
+    for (const auto& j : s["references"])
       std::fprintf(stderr, "[%s] reference %s (%s): error %s%s\n", c.name.c_str(), j["name"].get<std::string>().c_str(),
                    j["quantity"].get<std::string>().c_str(), j["error"].dump().c_str(),
                    j.contains("tolerance") ? (" (tolerance " + j["tolerance"].dump() + ")").c_str() : "");
