@@ -1,15 +1,19 @@
 // isphbs — ISPH with SFDI solid boundaries coupled to Bullet rigid bodies.
 //   isphbs run CASE.yaml [--out DIR] [--set KEY=VALUE ...] [--threads N] [--quiet]
+//   isphbs run --restart DIR [--set time.end=T] [--threads N] [--quiet]
 //   isphbs check CASE.yaml [--set KEY=VALUE ...]
 //   isphbs --version
 // Exit codes: 0 success, 1 a run that stopped with a diagnosis, 2 bad input.
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include <omp.h>
 
 #include "coupling/coupled_run.h"
+#include "coupling/restart.h"
 #include "coupling/scene.h"
 
 namespace {
@@ -27,6 +31,7 @@ int main(int argc, char** argv) {
   std::string case_file, out_dir, restart_dir;
   std::vector<std::string> overrides;
   int threads = 0;
+  long kill_after_steps = 0;
   bool quiet = false;
 
   CLI::App* run = app.add_subcommand("run", "run a case");
@@ -35,7 +40,9 @@ int main(int argc, char** argv) {
   run->add_option("--set", overrides, "override a key: --set fluid.dx=0.005")->take_all()->allow_extra_args(false);
   run->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
   run->add_flag("--quiet", quiet, "print nothing but errors");
-  run->add_option("--restart", restart_dir, "continue a run from DIR/checkpoint.h5");
+  run->add_option("--restart", restart_dir, "continue a run from DIR/checkpoint.h5, with DIR/case.yaml");
+  // Tests only (tests/regression/test_restart.cpp): a kill -9 at a known step. Hidden.
+  run->add_option("--kill-after-steps", kill_after_steps)->group("")->check(CLI::PositiveNumber);
 
   CLI::App* check = app.add_subcommand("check", "parse, validate and describe a case; runs nothing");
   check->add_option("case", case_file, "case file (YAML)")->required();
@@ -49,15 +56,22 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (run->parsed() && !restart_dir.empty()) {
-      std::fprintf(stderr, "isphbs: --restart: checkpoints are not implemented yet (see docs/user-guide.md)\n");
-      return exit_bad_input;
-    }
-    if (case_file.empty()) {
+    const bool restarting = run->parsed() && !restart_dir.empty();
+    std::optional<isphbs::RestartPoint> restart;
+    if (restarting) {
+      if (!case_file.empty() || !out_dir.empty()) {
+        std::fprintf(stderr, "isphbs run --restart DIR: the case is DIR/case.yaml and the outputs go to DIR; "
+                             "give neither a case file nor --out\n");
+        return exit_bad_input;
+      }
+      restart = isphbs::load_restart(restart_dir, overrides);
+      case_file = (std::filesystem::path(restart_dir) / "case.yaml").string();
+      out_dir = restart_dir;
+    } else if (case_file.empty()) {
       std::fprintf(stderr, "isphbs run: a case file is required\n");
       return exit_bad_input;
     }
-    const isphbs::LoadedCase loaded = isphbs::load_case(case_file, overrides);
+    const isphbs::LoadedCase loaded = restart ? restart->loaded : isphbs::load_case(case_file, overrides);
     isphbs::Scene scene = isphbs::build_scene(loaded);
     for (const std::string& w : scene.warnings) std::fprintf(stderr, "isphbs: warning: %s\n", w.c_str());
     if (check->parsed()) {
@@ -69,6 +83,12 @@ int main(int argc, char** argv) {
     isphbs::RunOptions options;
     options.out_dir = out_dir.empty() ? std::filesystem::path("out") / loaded.config.name : std::filesystem::path(out_dir);
     options.quiet = quiet;
+    options.restart = restart ? &restart->checkpoint : nullptr;
+    options.kill_after_steps = kill_after_steps;
+    if (restart && !quiet)
+      std::fprintf(stderr, "[%s] restarting from %s at t = %.6g s, step %ld\n", loaded.config.name.c_str(),
+                   (std::filesystem::path(restart_dir) / "checkpoint.h5").c_str(), restart->checkpoint.run.t,
+                   restart->checkpoint.run.stats.steps);
     const isphbs::RunOutcome outcome = isphbs::run_case(loaded, std::move(scene), options);
     if (!outcome.ok()) {
       std::fprintf(stderr, "isphbs: %s: %s\n", case_file.c_str(), outcome.status.c_str());
@@ -77,6 +97,9 @@ int main(int argc, char** argv) {
     return 0;
   } catch (const isphbs::CaseError& e) {
     std::fprintf(stderr, "isphbs: %s\n", e.what());
+    return exit_bad_input;
+  } catch (const isphbs::RestartError& e) {
+    std::fprintf(stderr, "isphbs run --restart: %s\n", e.what());
     return exit_bad_input;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "isphbs: %s: %s\n", case_file.c_str(), e.what());

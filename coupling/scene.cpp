@@ -198,9 +198,6 @@ Scene build_scene(const LoadedCase& loaded) {
   ParticleSet& ps = scene.particles;
   std::vector<std::string>& said = scene.description;
 
-  if (c.output.checkpoint_interval > 0.0)
-    scene.warnings.push_back("output.checkpoint_interval: checkpoints are not written yet (issue #6)");
-
   // Walls.
   Vec2 lo = Vec2::Constant(1e300), hi = Vec2::Constant(-1e300);
   for (const WallConfig& w : c.walls) {
