@@ -264,6 +264,47 @@ TEST_F(SnapshotWriterTest, AppendModeContinuesNumberingAndKeepsEarlierSnapshots)
   EXPECT_EQ(fresh.write(0.0, sample_particles(0)), 0u);
 }
 
+TEST_F(SnapshotWriterTest, DiscardAfterKeepsSnapshotsUpToTheCheckpointAndContinuesTheirNumbering) {
+  {
+    SnapshotWriter first(dir_, kAllFields);
+    for (int k = 0; k < 3; ++k) first.write(kTimes[k], sample_particles(k));
+  }
+  {
+    // A restart from a checkpoint at t = 0.05: the snapshot at 0.1 was written after it.
+    SnapshotWriter restarted(dir_, kAllFields, SnapshotWriter::Mode::append);
+    restarted.discard_after(kTimes[1]);
+    EXPECT_EQ(restarted.snapshot_count(), 2u);
+    EXPECT_EQ(restarted.write(0.075, sample_particles(5)), 2u);
+  }
+  const H5::H5File file = open_for_reading(dir_ / "particles.h5");
+  double time = -1.0;
+  file.openGroup("/snapshots/000002").openAttribute("time").read(H5::PredType::NATIVE_DOUBLE, &time);
+  EXPECT_EQ(time, 0.075);
+  expect_vectors(file.openGroup("/snapshots/000002"), "position", sample_particles(5).position);
+  EXPECT_EQ(file.openGroup("/snapshots").getNumObjs(), 3u);
+  const std::string xdmf = read_text(dir_ / "particles.xdmf");
+  EXPECT_EQ(occurrences(xdmf, "<Grid Name=\"snapshot_"), 3u);
+  EXPECT_EQ(occurrences(xdmf, "<Time Value=\"0.1\"/>"), 0u);
+  expect_references_resolve(xdmf, file);
+}
+
+TEST_F(SnapshotWriterTest, AppendRemovesASnapshotGroupAKillLeftIncomplete) {
+  {
+    SnapshotWriter first(dir_, kAllFields);
+    first.write(kTimes[0], sample_particles(0));
+  }
+  {
+    // As if killed after the group was made and before its datasets and time were.
+    H5::FileAccPropList access;
+    access.setFileLocking(false, true);
+    H5::H5File file((dir_ / "particles.h5").string(), H5F_ACC_RDWR, H5::FileCreatPropList::DEFAULT, access);
+    file.createGroup("/snapshots/000001");
+  }
+  SnapshotWriter restarted(dir_, kAllFields, SnapshotWriter::Mode::append);
+  EXPECT_EQ(restarted.snapshot_count(), 1u);
+  EXPECT_EQ(restarted.write(kTimes[1], sample_particles(1)), 1u);
+}
+
 // ---------------------------------------------------------------------------- CSV
 
 using CsvTest = OutputTest;
@@ -345,6 +386,28 @@ TEST_F(CsvTest, AppendContinuesAMatchingTableAndDropsARowCutShort) {
   EXPECT_EQ(read.column("p1"), (std::vector<double>{100.0, 101.0}));
   EXPECT_THROW((void)CsvTable(dir_ / "probes.csv", {"time", "p2"}, CsvTable::Mode::append),
                std::runtime_error);
+}
+
+TEST_F(CsvTest, DropRowsAfterKeepsTheHeaderAndTheRowsUpToTheTime) {
+  {
+    CsvTable table(dir_ / "bodies.csv", {"time", "body", "x"});
+    for (int k = 0; k < 5; ++k) {
+      table.row(0.02 * k, "a", 1.0 + k);
+      table.row(0.02 * k, "b, left", 2.0 + k);  // two bodies per output time
+    }
+  }
+  {
+    std::ofstream cut(dir_ / "bodies.csv", std::ios::app);
+    cut << "0.1,a,6";  // a kill in the middle of a row
+  }
+  drop_rows_after(dir_ / "bodies.csv", 0.02 * 2);
+  EXPECT_EQ(read_text(dir_ / "bodies.csv"),
+            "time,body,x\n0,a,1\n0,\"b, left\",2\n0.02,a,2\n0.02,\"b, left\",3\n0.04,a,3\n0.04,\"b, left\",4\n");
+  EXPECT_FALSE(fs::exists(dir_ / "bodies.csv.tmp"));
+  drop_rows_after(dir_ / "bodies.csv", -1.0);
+  EXPECT_EQ(read_text(dir_ / "bodies.csv"), "time,body,x\n");
+  drop_rows_after(dir_ / "missing.csv", 1.0);  // nothing to drop
+  EXPECT_FALSE(fs::exists(dir_ / "missing.csv"));
 }
 
 TEST_F(CsvTest, HandWrittenTablesMayHaveSpacesCrlfAndBlankLines) {
