@@ -25,3 +25,16 @@ add_custom_target(bless
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bless.sh ${CMAKE_BINARY_DIR}
   DEPENDS regression_coupled isphbs USES_TERMINAL
   COMMENT "Re-running the coupled regression cases and rewriting their stored references")
+
+# Checkpoint and restart (issue #6): runs killed with SIGKILL and restarted against the same
+# runs uninterrupted, byte for byte. Random-moment kills: tests/restart/kill_restart.py.
+add_executable(regression_restart test_restart.cpp)
+target_link_libraries(regression_restart PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json ${HDF5_LIBRARIES})
+target_include_directories(regression_restart PRIVATE ${PROJECT_SOURCE_DIR})
+target_include_directories(regression_restart SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
+target_compile_definitions(regression_restart PRIVATE
+  ISPHBS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ISPHBS_BINARY="$<TARGET_FILE:isphbs>"
+  ISPHBS_RUN_DIR="${CMAKE_CURRENT_BINARY_DIR}/runs")
+add_dependencies(regression_restart isphbs)
+gtest_discover_tests(regression_restart PROPERTIES LABELS regression TIMEOUT 300
+                     ENVIRONMENT OMP_WAIT_POLICY=passive DISCOVERY_TIMEOUT 60)
