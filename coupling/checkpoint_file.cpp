@@ -120,6 +120,7 @@ void write_run(H5::Group g, const RunState& r, const PhaseTimes& times) {
   put_attr(g, "energy0", r.energy0);
   put_attr(g, "fluid0", static_cast<std::int64_t>(r.fluid0));
   put_attr(g, "wall_seconds_before", r.wall_seconds_before);
+  put_attr(g, "checkpoint_seconds", r.checkpoint_seconds);
   const StepStats& s = r.stats;
   put_attr(g, "steps", std::int64_t{s.steps});
   put_attr(g, "ppe_iterations", std::int64_t{s.ppe_iterations});
@@ -340,6 +341,7 @@ void read_run(const Reader& in, const H5::Group& g, RunState& r, PhaseTimes& tim
   r.energy0 = in.real(g, "energy0", attr("energy0"));
   r.fluid0 = static_cast<std::size_t>(in.integer(g, "fluid0", attr("fluid0")));
   r.wall_seconds_before = in.real(g, "wall_seconds_before", attr("wall_seconds_before"));
+  r.checkpoint_seconds = in.real(g, "checkpoint_seconds", attr("checkpoint_seconds"));
   StepStats& s = r.stats;
   s.steps = in.integer(g, "steps", attr("steps"));
   s.ppe_iterations = in.integer(g, "ppe_iterations", attr("ppe_iterations"));

@@ -214,8 +214,10 @@ RunOutcome run_case(const LoadedCase& loaded, Scene scene, const RunOptions& opt
       if (checkpoint_due(c, run, last_step)) {
         const double interval = c.output.checkpoint_interval;
         run.next_checkpoint = static_cast<long>(std::floor((t + 1e-9 * c.time.output_interval) / interval)) + 1;
+        const auto started = Clock::now();
         run.wall_seconds_before = wall_seconds();  // what a restart from here adds its own to
         write_checkpoint(dir / "checkpoint.h5", capture_checkpoint(loaded, scene, fluid, coupling, run));
+        run.checkpoint_seconds += std::chrono::duration<double>(Clock::now() - started).count();
       }
     }
     if (opt.kill_after_steps > 0 && stats.steps == opt.kill_after_steps) std::raise(SIGKILL);

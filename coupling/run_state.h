@@ -56,6 +56,8 @@ struct RunState {
   /// Wall-clock seconds spent by the sessions before this one (a restarted run's summary
   /// counts them; the time between the last checkpoint and a kill is lost).
   double wall_seconds_before = 0.0;
+  /// Wall-clock seconds spent writing checkpoints (summary.json phase_seconds.checkpoints).
+  double checkpoint_seconds = 0.0;
 };
 
 }  // namespace isphbs

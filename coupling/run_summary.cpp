@@ -33,7 +33,8 @@ nlohmann::ordered_json run_summary(const CaseConfig& c, const Scene& scene, cons
   const double fluid_total = pt.total();
   s["phase_seconds"] = {{"neighbours", pt.neighbours}, {"operators", pt.operators}, {"ppe_assembly", pt.ppe_assembly},
                         {"ppe_solve", pt.ppe_solve}, {"rest_of_fluid_step", pt.rest},
-                        {"coupling_and_output", wall - fluid_total}};
+                        {"checkpoints", run.checkpoint_seconds},
+                        {"coupling_and_output", wall - fluid_total - run.checkpoint_seconds}};
   s["ppe_share"] = wall > 0 ? (pt.ppe_assembly + pt.ppe_solve) / wall : 0.0;
   s["ppe_iterations_mean"] = stats.steps > 0 ? static_cast<double>(stats.ppe_iterations) / stats.steps : 0.0;
   s["ppe_iterations_max"] = stats.ppe_iterations_max;

@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """Kill -9 at random moments, restart, compare with the uninterrupted run (issue #6).
 
-    /usr/bin/python3 tests/restart/kill_restart.py BUILD_DIR [--case heave|everything]
-        [--trials N] [--kills K] [--seed S] [--threads T] [--work DIR]
+    /usr/bin/python3 tests/restart/kill_restart.py BUILD_DIR [--case heave|writes|everything]
+        [--trials N] [--kills K] [--seed S] [--threads T] [--work DIR] [--kills-only]
 
 Runs the case once uninterrupted, then N trials: each starts the same run, sends it SIGKILL
 at a random moment, checks that what the killed run left is readable (every CSV row but a
@@ -13,8 +13,10 @@ the other tables byte for byte, every snapshot's datasets exactly, particles.xdm
 summary.json but for the wall-clock fields. A kill before the first checkpoint must make
 --restart refuse (exit 2, "no checkpoint.h5"); the trial then starts the run again.
 
-Prints one line per kill and a verdict; exits 1 if any trial differs or anything is
-unreadable. Both runs use the same thread count. docs/validation.md has the measurements.
+With --kills-only each trial is one kill of a fresh run, and only what it left is checked
+(many kills quickly; `--case writes` writes a snapshot every 2 steps, so that kills land in
+and around HDF5 writes). Prints one line per kill and a verdict; exits 1 if any trial
+differs or anything is unreadable. Both runs use the same thread count. docs/validation.md has the measurements.
 """
 import argparse
 import json
@@ -165,6 +167,8 @@ def main():
     p.add_argument("--seed", type=int, default=None)
     p.add_argument("--threads", type=int, default=2)
     p.add_argument("--work", default="/tmp/isphbs_kill_restart")
+    p.add_argument("--kills-only", action="store_true",
+                   help="only kill fresh runs and check what they left is readable (no restart, no comparison)")
     a = p.parse_args()
     isphbs = os.path.join(os.path.abspath(a.build), "coupling", "isphbs")
     seed = a.seed if a.seed is not None else random.SystemRandom().randrange(1 << 30)
@@ -181,12 +185,32 @@ def main():
     print("case %s, seed %d, %d threads: uninterrupted run %.1f s wall" % (a.case, seed, a.threads, wall))
 
     failures = 0
+    if a.kills_only:
+        for trial in range(a.trials):
+            run_dir = os.path.join(a.work, "trial_%d" % trial)
+            delay = rng.uniform(0.02, 0.95) * wall
+            with open(log, "a") as err:
+                process = start(isphbs, [*case, "--out", run_dir], a.threads, err)
+                time.sleep(delay)
+                process.send_signal(signal.SIGKILL)
+                process.wait()
+            problems, found = readable(run_dir)
+            failures += bool(problems)
+            print("  kill %d at %.2f s wall: %d snapshots, last bodies.csv row t = %s%s" % (
+                trial, delay, found.get("snapshots", 0), found.get("last_row_t", "-"),
+                "; UNREADABLE: " + "; ".join(problems) if problems else "; readable"))
+            shutil.rmtree(run_dir)
+        print("readable after all %d kills" % a.trials if failures == 0 else "%d of %d kills left unreadable files" %
+              (failures, a.trials))
+        sys.exit(1 if failures else 0)
     for trial in range(a.trials):
         run_dir = os.path.join(a.work, "trial_%d" % trial)
         args = [*case, "--out", run_dir]
         verdicts = []
         for kill in range(a.kills):
-            delay = rng.uniform(0.02, 0.95) * wall * (1.0 if kill == 0 else 0.7)
+            # Within the first 70 % of the run's wall time (50 % for a restart, which has less
+            # to do): the machine's load changes, and a run that finishes first is no kill.
+            delay = rng.uniform(0.02, 0.7 if kill == 0 else 0.5) * wall
             with open(log, "a") as err:
                 process = start(isphbs, args, a.threads, err)
                 time.sleep(delay)
