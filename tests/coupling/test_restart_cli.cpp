@@ -142,5 +142,18 @@ TEST_F(RestartCliTest, AFinishedRunIsExtendedToALaterEnd) {
   EXPECT_EQ(isphbs("run --restart " + run.string() + " --quiet --set time.end=0.06").exit_code, 0);
 }
 
+TEST_F(RestartCliTest, AParticlesFileAKillLeftUnreadableIsKeptAsideAndStartedAgain) {
+  const fs::path run = finished_run("run", kTank);
+  std::ofstream(run / "particles.h5", std::ios::trunc) << "a flush cut short\n";
+  const Result r = isphbs("run --restart " + run.string() + " --quiet --set time.end=0.05");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(run / "particles.h5.unreadable"));
+  EXPECT_TRUE(fs::exists(run / "particles.h5"));
+  std::ifstream in(run / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  ASSERT_FALSE(s["warnings"].empty());
+  EXPECT_NE(s["warnings"].back().get<std::string>().find("particles.h5.unreadable"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace isphbs
