@@ -336,7 +336,7 @@ MapSpec output_keys() {
           .choices({"velocity", "pressure", "free_surface", "kind", "body", "normal"})
           .distinct(),
       field("checkpoint_interval", &O::checkpoint_interval, "s",
-            "simulated time between restart checkpoints; 0 = off")
+            "simulated time between restart checkpoints (DIR/checkpoint.h5, at output steps); 0 = off")
           .range(non_negative),
   }};
 }
