@@ -228,8 +228,10 @@ def main():
                 break
             if "checkpoint_t" not in found:
                 # Killed before the first checkpoint: a restart must refuse, and the run starts over.
+                # (So early that the run had not made its directory yet: refused as well.)
                 refused = subprocess.run([isphbs, "run", "--restart", run_dir], capture_output=True, text=True)
-                ok = refused.returncode == 2 and "no checkpoint.h5" in refused.stderr
+                expected = "no checkpoint.h5" if os.path.isdir(run_dir) else "no such run directory"
+                ok = refused.returncode == 2 and expected in refused.stderr
                 failures += not ok
                 verdicts.append("no checkpoint: --restart %s" % ("refused as it should" if ok else
                                                                   "did NOT refuse properly: " + refused.stderr))
