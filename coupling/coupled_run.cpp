@@ -195,8 +195,8 @@ RunOutcome run_case(const LoadedCase& loaded, Scene scene, const RunOptions& opt
     else if (run.max_speed * dt > h)
       why << "particles move more than h in one step (|u|max = " << run.max_speed << " m/s): the flow is unstable";
     else if (dt_limited < min_step_fraction * c.time.dt_max)
-      why << "the time step collapsed to " << dt_limited << " s (" << limit << " limit, dt_max "
-          << c.time.dt_max << " s): the flow is unstable";
+      why << "the time step collapsed to " << dt_limited << " s (" << limit << " limit, dt_max " << c.time.dt_max
+          << " s): " << (limit == "viscous" ? "the viscosity is too high for this dx" : "the flow is unstable");
     else if (const std::string body = body_blow_up(scene, coupling.loads(), c.walls, dt, h); !body.empty())
       why << body;
     if (why.str().empty()) {
