@@ -143,4 +143,18 @@ TEST(BlowUp, FluidScatteredBeyondAnyGridStillGetsItsSummary) {
   EXPECT_NEAR(read_last_snapshot(fs::path(ISPHBS_RUN_DIR) / "blow_up_scattered").time, 0.002, 1e-12);
 }
 
+/// A viscosity of 1e5 m²/s makes the explicit viscous limit 0.125 h²/ν = 2.1e-10 s, ten
+/// million steps per dt_max: the run stops at once instead of crawling.
+TEST(BlowUp, ATimeStepCollapsedByTheViscousLimitStopsTheRun) {
+  const Outcome o = run(std::string(ISPHBS_SOURCE_DIR) + "/cases/still_water/still_water.yaml", "blow_up_viscous",
+                        "--set fluid.viscosity=1e5 --set time.end=0.02");
+  EXPECT_EQ(o.exit_code, 1) << o.stderr_text;
+  ASSERT_TRUE(o.summary.is_object());
+  const std::string status = o.summary["status"];
+  EXPECT_EQ(status.rfind("blow-up at t = 2.1125e-10 s, step 1: the time step collapsed to 2.1125e-10 s "
+                         "(viscous limit, dt_max 0.002 s): the viscosity is too high for this dx", 0),
+            0u)
+      << status;
+}
+
 }  // namespace
