@@ -257,10 +257,12 @@ SolveReport IsphStep::solve_system(bool fresh, bool& direct_fallback, double tol
   if (!report.converged && params_.solver.method != "umfpack") {
     // A Krylov breakdown is not a verdict on the physics: retry once with the direct
     // solver from the same guess, and count it.
-    if (!fallback_solver_) fallback_solver_ = PressureSolver::create({"umfpack", "none", params_.solver.tolerance, 1});
+    // The LU factors are released at once: they take ~3 kB per particle (80k still tank)
+    // and are never reused (every fallback factors afresh).
+    auto fallback = PressureSolver::create({"umfpack", "none", params_.solver.tolerance, 1});
     solution_ = guess;
     const int iterations = report.iterations;
-    report = fallback_solver_->solve(ppe_.matrix, ppe_.rhs, solution_);
+    report = fallback->solve(ppe_.matrix, ppe_.rhs, solution_);
     report.iterations += iterations;
     direct_fallback = true;
   }

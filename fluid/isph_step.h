@@ -94,7 +94,6 @@ class IsphStep {
 
   FluidParameters params_;
   std::unique_ptr<PressureSolver> solver_;
-  std::unique_ptr<PressureSolver> fallback_solver_;
   CellGrid grid_;
   NeighbourList neighbours_;
   PhaseTimes times_;
