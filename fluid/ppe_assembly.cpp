@@ -1,6 +1,7 @@
 #include "fluid/ppe_assembly.h"
 
 #include <algorithm>
+#include <cstring>
 
 #include <omp.h>
 
@@ -39,15 +40,20 @@ class RowBuilder {
     rhs_ += q.dot(in_.wall_gradient[w]);
     if (in_.particles.kind[w] == Kind::body_wall) pending_.push_back({0, static_cast<int>(w), q});
   }
-  /// Sorts and merges by column, flips the sign if asked (positive diagonals), writes out.
-  int finish(double sign, int row, Entry* out, double& rhs, std::vector<WallGradientTerm>& terms) {
+  /// Sorts and merges by column, flips the sign if asked (positive diagonals), writes the
+  /// columns and values out; returns their number.
+  int finish(double sign, int row, int* column, double* value, double& rhs, std::vector<WallGradientTerm>& terms) {
     for (const WallGradientTerm& t : pending_) terms.push_back({row, t.wall, sign * t.q});
     std::sort(entries_.begin(), entries_.end(),
               [](const Entry& a, const Entry& b) { return a.column < b.column; });
     int n = 0;
     for (const Entry& e : entries_) {
-      if (n > 0 && out[n - 1].column == e.column) out[n - 1].value += sign * e.value;
-      else out[n++] = {e.column, sign * e.value};
+      if (n > 0 && column[n - 1] == e.column) {
+        value[n - 1] += sign * e.value;
+      } else {
+        column[n] = e.column;
+        value[n++] = sign * e.value;
+      }
     }
     rhs = sign * rhs_;
     return n;
@@ -81,13 +87,19 @@ void assemble_ppe(const PpeInputs& in, const FluidParameters& p, double dt, PpeS
     }
   const std::size_t rows = out.particle_of.size();
 
-  // Upper bound per row: Laplacian neighbours + SFDI neighbours + the diagonal.
+  // Rows are written straight into the matrix's own arrays, each at an upper bound of its
+  // merged length, and compacted in place afterwards: no separate scratch copy of the
+  // system. A row's columns are its own and, per neighbour, the neighbour or (a dummy) its
+  // wall particle, so after merging it has at most |neighbours| + 1 entries.
   std::vector<int>& bound = out.bound;
   bound.assign(rows + 1, 0);
   for (std::size_t r = 0; r < rows; ++r)
-    bound[r + 1] = bound[r] + 2 * static_cast<int>(in.neighbours.of(static_cast<std::size_t>(out.particle_of[r])).size()) + 1;
-  std::vector<Entry>& scratch = out.scratch;
-  if (scratch.size() < static_cast<std::size_t>(bound[rows])) scratch.resize(static_cast<std::size_t>(bound[rows]));
+    bound[r + 1] = bound[r] + static_cast<int>(in.neighbours.of(static_cast<std::size_t>(out.particle_of[r])).size()) + 1;
+  SparseMatrixR& a = out.matrix;
+  a.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(rows));  // keeps the storage
+  a.data().resize(static_cast<Eigen::Index>(bound[rows]), 0.1);  // grows with 10 % slack, never shrinks
+  int* inner = a.innerIndexPtr();
+  double* value = a.valuePtr();
   std::vector<int>& row_size = out.row_size;
   row_size.assign(rows, 0);
   out.rhs.resize(static_cast<Eigen::Index>(rows));
@@ -214,7 +226,7 @@ void assemble_ppe(const PpeInputs& in, const FluidParameters& p, double dt, PpeS
         }
       }
       double rhs = 0.0;
-      row_size[r] = row.finish(sign, static_cast<int>(r), scratch.data() + bound[r], rhs, terms);
+      row_size[r] = row.finish(sign, static_cast<int>(r), inner + bound[r], value + bound[r], rhs, terms);
       out.rhs[static_cast<Eigen::Index>(r)] = rhs;
     }
   }
@@ -224,25 +236,19 @@ void assemble_ppe(const PpeInputs& in, const FluidParameters& p, double dt, PpeS
   for (const auto& t : out.thread_terms) out.body_wall_terms.insert(out.body_wall_terms.end(), t.begin(), t.end());
   out.extrapolated_walls = extrapolated;
 
-  // Compact the rows into Eigen's compressed row storage.
-  SparseMatrixR& a = out.matrix;
-  a.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(rows));
-  std::size_t nnz = 0;
-  for (int s : row_size) nnz += static_cast<std::size_t>(s);
-  a.resizeNonZeros(static_cast<Eigen::Index>(nnz));
+  // Compact the rows in place into Eigen's compressed row storage (row r moves from
+  // bound[r] down to outer[r] ≤ bound[r]: rows are moved in order, so a row's source is
+  // never overwritten before it has moved).
   int* outer = a.outerIndexPtr();
-  int* inner = a.innerIndexPtr();
-  double* value = a.valuePtr();
   outer[0] = 0;
-  for (std::size_t r = 0; r < rows; ++r) outer[r + 1] = outer[r] + row_size[r];
-#pragma omp parallel for schedule(static)
   for (std::size_t r = 0; r < rows; ++r) {
-    const Entry* e = scratch.data() + bound[r];
-    for (int k = 0; k < row_size[r]; ++k) {
-      inner[outer[r] + k] = e[k].column;
-      value[outer[r] + k] = e[k].value;
-    }
+    outer[r + 1] = outer[r] + row_size[r];
+    if (outer[r] == bound[r]) continue;
+    const auto len = static_cast<std::size_t>(row_size[r]);
+    std::memmove(inner + outer[r], inner + bound[r], len * sizeof(int));
+    std::memmove(value + outer[r], value + bound[r], len * sizeof(double));
   }
+  a.resizeNonZeros(static_cast<Eigen::Index>(outer[rows]));  // shrinks the size, not the storage
 }
 
 void add_wall_gradient_change(const PpeSystem& system, std::span<const Vec2> gradient_change, Eigen::VectorXd& b) {

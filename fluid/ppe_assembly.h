@@ -56,8 +56,8 @@ struct PpeSystem {
   std::vector<WallGradientTerm> body_wall_terms;
   int extrapolated_walls = 0;    ///< weak wall rows replaced by the extrapolation (16c)
   // Work space kept across steps: reallocating tens of MB per step costs more than the
-  // assembly itself (fresh pages from the kernel every time).
-  std::vector<PpeEntry> scratch;
+  // assembly itself (fresh pages from the kernel every time). The rows are built in the
+  // matrix's own storage (sized to a bound per row, then compacted; the storage is kept).
   std::vector<int> bound, row_size;
   std::vector<std::vector<WallGradientTerm>> thread_terms;
 };
