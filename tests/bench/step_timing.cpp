@@ -4,6 +4,7 @@
 #include <sys/resource.h>
 
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -98,6 +99,22 @@ bool reset_peak_rss() {
   out << "5";
   out.flush();
   return static_cast<bool>(out);
+}
+
+/// FNV-1a hash of the bytes of positions, velocities and pressures: equal digests mean
+/// bit-identical states (builds and thread counts are compared with it).
+std::string state_digest(const ParticleSet& ps) {
+  std::uint64_t h = 1469598103934665603ull;
+  const auto mix = [&](const void* data, std::size_t bytes) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t k = 0; k < bytes; ++k) h = (h ^ p[k]) * 1099511628211ull;
+  };
+  mix(ps.position.data(), ps.position.size() * sizeof(Vec2));
+  mix(ps.velocity.data(), ps.velocity.size() * sizeof(Vec2));
+  mix(ps.pressure.data(), ps.pressure.size() * sizeof(double));
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+  return text;
 }
 
 PhaseTimes minus(const PhaseTimes& a, const PhaseTimes& b) {
@@ -209,6 +226,7 @@ int run_step_timing(int argc, char** argv) {
   j["ppe_direct_fallbacks"] = fallbacks;
   j["max_speed"] = max_speed;
   j["finite"] = ok;
+  j["state_digest"] = state_digest(ps);
   j["peak_memory_bytes"] = peak;
   j["peak_memory_bytes_per_particle"] = peak / total;
   // VmHWM over the timed steps only (null if it could not be reset).
@@ -234,6 +252,7 @@ int run_step_timing(int argc, char** argv) {
       std::printf("  %-13s %8.4f us  %5.1f %%\n", name, sec * us, 100.0 * sec / phase_total);
     std::printf("PPE iterations per step: %.2f (unconverged %ld, direct fallbacks %ld); max |u| %.3g m/s%s\n",
                 j["ppe_iterations_mean"].get<double>(), unconverged, fallbacks, max_speed, ok ? "" : "  NON-FINITE");
+    std::printf("state digest %s\n", j["state_digest"].get<std::string>().c_str());
     std::printf("peak memory (VmHWM): %.1f MB, %.0f bytes per particle", peak / 1048576.0, peak / total);
     if (peak_reset) std::printf("; timed steps only: %.1f MB, %.0f bytes per particle", peak_timed / 1048576.0, peak_timed / total);
     std::printf("\n");
