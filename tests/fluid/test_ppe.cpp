@@ -197,7 +197,7 @@ TEST(Ppe, HydrostaticPressureIsReproducedToSolverToleranceOnEveryGeometryAndSolv
        {{0.0, D + extra}, {0.0, 0.0}, {0.213, 0.0}, {0.213, 0.071}, {L, 0.071}, {L, D + extra}}, 0.2, 0.25},
   };
   const std::vector<std::pair<std::string, std::string>> solvers = {
-      {"bicgstab", "jacobi"}, {"bicgstab", "ilu"}, {"umfpack", "none"}};
+      {"bicgstab", "jacobi"}, {"bicgstab", "ilu"}, {"bicgstab", "ilu0"}, {"umfpack", "none"}};
   for (const HydrostaticCase& c : cases) {
     SCOPED_TRACE(c.name);
     const Tank t = make_tank(L, D, dx, c.wall, c.theta, c.jitter);
@@ -388,13 +388,14 @@ TEST(Ppe, ManufacturedPressureWithSourceConvergesToTheExactSolution) {
 }
 
 TEST(Ppe, IterativeSolversAgreeWithUmfpackOnTheManufacturedProblem) {
-  // Same system, three solvers at relative tolerance 1e-12: the solutions differ by at most
+  // Same system, four solvers at relative tolerance 1e-12: the solutions differ by at most
   // κ·1e-12 (observed max 1.1e-13 ρgD); bound 1e-10 ρgD, far below the discretisation
   // error (≈ 2e-3 ρgD) so a solver returning a wrong but plausible field would be caught.
   const Manufactured m{0.8, 0.4, 0.2, 0.2};
   const double dx = m.D / 32;
   const auto ref = run_manufactured(m, dx, false, "umfpack", "none");
-  for (const auto& [method, pre] : std::vector<std::pair<std::string, std::string>>{{"bicgstab", "jacobi"}, {"bicgstab", "ilu"}}) {
+  for (const auto& [method, pre] :
+       std::vector<std::pair<std::string, std::string>>{{"bicgstab", "jacobi"}, {"bicgstab", "ilu"}, {"bicgstab", "ilu0"}}) {
     const auto r = run_manufactured(m, dx, false, method, pre);
     double worst = 0.0;
     for (std::size_t i = 0; i < r.p.size(); ++i) worst = std::max(worst, std::abs(r.p[i] - ref.p[i]));
