@@ -1,5 +1,6 @@
 #include "fluid/isph_step.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -17,6 +18,14 @@ double seconds_since(Clock::time_point t0) {
 /// The search radius exceeds the kernel support by a skin, so that one search at rⁿ
 /// serves the operators at r* and rⁿ⁺¹ (particles move at most C_cfl·h per step).
 constexpr double search_skin = 1.1;
+
+/// The fallback solves of a failed PPE solve (solve_system): BiCGSTAB + ILU(0) iterates to
+/// this relative residual (the round-off floor of the PPE is ~1e-11) within this many
+/// iterations; its solution is accepted, like UMFPACK's, at a true residual of at most
+/// max(10 × tolerance, direct_accuracy).
+constexpr double fallback_tolerance = 1.0e-12;
+constexpr int fallback_iterations = 1000;
+constexpr double direct_accuracy = 1.0e-10;
 
 /// Lind et al. (2012) anti-clustering term of the shifting concentration gradient.
 constexpr double shifting_r = 0.2;
@@ -255,14 +264,27 @@ SolveReport IsphStep::solve_system(bool fresh, bool& direct_fallback, double tol
   SolveReport report = fresh ? solver_->solve(ppe_.matrix, ppe_.rhs, solution_)
                              : solver_->resolve(ppe_.matrix, ppe_.rhs, solution_, tolerance);
   if (!report.converged && params_.solver.method != "umfpack") {
-    // A Krylov breakdown is not a verdict on the physics: retry once with the direct
-    // solver from the same guess, and count it.
-    // The LU factors are released at once: they take ~3 kB per particle (80k still tank)
-    // and are never reused (every fallback factors afresh).
-    auto fallback = PressureSolver::create({"umfpack", "none", params_.solver.tolerance, 1});
-    solution_ = guess;
+    // A Krylov breakdown is not a verdict on the physics: retry from the same guess, and
+    // count it. First BiCGSTAB with ILU(0) run to the accuracy of a direct solve (its
+    // solution agrees with UMFPACK's to ~1e-13, round-off), which needs one copy of the
+    // matrix values; only if that fails UMFPACK, whose LU factors take ~3.5 kB per particle
+    // at 80k (the cold start of a large tank, walls at P = 0, needs this fallback). Both are
+    // released at once: every fallback factors afresh.
     const int iterations = report.iterations;
-    report = fallback->solve(ppe_.matrix, ppe_.rhs, solution_);
+    const double accept = std::max(10.0 * params_.solver.tolerance, direct_accuracy);
+    {
+      auto ilu = PressureSolver::create({"bicgstab", "ilu0", fallback_tolerance, fallback_iterations});
+      solution_ = guess;
+      report = ilu->solve(ppe_.matrix, ppe_.rhs, solution_);
+      report.converged = solution_.allFinite() && report.residual <= accept;
+    }
+    if (!report.converged) {
+      const int ilu_iterations = report.iterations;
+      auto direct = PressureSolver::create({"umfpack", "none", params_.solver.tolerance, 1});
+      solution_ = guess;
+      report = direct->solve(ppe_.matrix, ppe_.rhs, solution_);
+      report.iterations += ilu_iterations;
+    }
     report.iterations += iterations;
     direct_fallback = true;
   }
