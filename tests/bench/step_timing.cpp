@@ -30,12 +30,13 @@ struct Options {
   double dt = 1.0e-3;
   std::string json;  ///< empty: no file
   std::string case_file;
+  std::string state_out;  ///< empty: none
   bool seed_walls = false;
 };
 
 void usage(std::ostream& out) {
   out << "usage: isphbs_bench --steps N --particles P [--threads T] [--warmup W] [--dt S]\n"
-         "                    [--json FILE|-] [--case FILE] [--seed-walls]\n"
+         "                    [--json FILE|-] [--case FILE] [--seed-walls] [--state-out FILE]\n"
          "       isphbs_bench [google benchmark options]   (micro-benchmarks)\n"
          "Run with OMP_WAIT_POLICY=passive on shared cores.\n";
 }
@@ -61,6 +62,7 @@ Options parse(int argc, char** argv) {
     else if (a == "--dt") o.dt = std::stod(v);
     else if (a == "--json") o.json = v;
     else if (a == "--case") o.case_file = v;
+    else if (a == "--state-out") o.state_out = v;
     else throw std::invalid_argument("unknown option " + std::string(a));
   }
   if (o.steps < 1 || o.particles < 100 || o.threads < 0 || o.warmup < 0 || !(o.dt > 0.0))
@@ -227,6 +229,19 @@ int run_step_timing(int argc, char** argv) {
   j["max_speed"] = max_speed;
   j["finite"] = ok;
   j["state_digest"] = state_digest(ps);
+  if (!o.state_out.empty()) {
+    // Raw doubles: n, then x y of every position, u v of every velocity, every pressure.
+    std::ofstream out(o.state_out, std::ios::binary);
+    const double n = static_cast<double>(ps.size());
+    out.write(reinterpret_cast<const char*>(&n), sizeof n);
+    out.write(reinterpret_cast<const char*>(ps.position.data()), static_cast<std::streamsize>(ps.size() * sizeof(Vec2)));
+    out.write(reinterpret_cast<const char*>(ps.velocity.data()), static_cast<std::streamsize>(ps.size() * sizeof(Vec2)));
+    out.write(reinterpret_cast<const char*>(ps.pressure.data()), static_cast<std::streamsize>(ps.size() * sizeof(double)));
+    if (!out) {
+      std::cerr << "isphbs_bench: cannot write " << o.state_out << '\n';
+      return 1;
+    }
+  }
   j["peak_memory_bytes"] = peak;
   j["peak_memory_bytes_per_particle"] = peak / total;
   // VmHWM over the timed steps only (null if it could not be reset).

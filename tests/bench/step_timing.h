@@ -9,7 +9,9 @@ bool wants_step_timing(int argc, char** argv);
 /// Parses --steps N (100) --particles P (80000) --threads T (OpenMP default) --warmup W (20)
 /// --dt S (1e-3) --json FILE ("-": JSON on stdout instead of the summary) --case FILE
 /// (fluid settings; default cases/still_water) --seed-walls (hydrostatic wall pressure
-/// too, see make_still_tank), runs, prints; returns the exit code.
+/// too, see make_still_tank) --state-out FILE (the final positions, velocities and
+/// pressures as raw doubles, to compare builds beyond the state digest), runs, prints;
+/// returns the exit code.
 int run_step_timing(int argc, char** argv);
 
 }  // namespace isphbs::bench
