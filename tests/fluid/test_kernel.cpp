@@ -119,6 +119,28 @@ TEST(Kernel, FromNameSelectsTheNamedKernel) {
   EXPECT_NE(w.value(0.5 * h), c.value(0.5 * h));
 }
 
+TEST(Kernel, CachedConstantsAndTheCombinedEvaluationGiveTheSameBitsAsThePureFunctions) {
+  // Kernel keeps its normalisation constants and value_and_derivative shares q: both are
+  // optimisations, so every result must equal the pure functions exactly, up to and past 2h.
+  for (double h : {0.013, 0.0065, 0.026, 0.00474825}) {
+    const Kernel w(Kernel::Type::wendland_c2, h), c(Kernel::Type::cubic_spline, h);
+    for (int k = 0; k <= 2200; ++k) {
+      const double r = 2.2 * h * k / 2200.0;
+      EXPECT_EQ(w.value(r), WendlandC2::value(r, h)) << r;
+      EXPECT_EQ(w.derivative(r), WendlandC2::derivative(r, h)) << r;
+      EXPECT_EQ(c.value(r), CubicSpline::value(r, h)) << r;
+      EXPECT_EQ(c.derivative(r), CubicSpline::derivative(r, h)) << r;
+      double wv = -1.0, wd = -1.0, cv = -1.0, cd = -1.0;
+      w.value_and_derivative(r, wv, wd);
+      c.value_and_derivative(r, cv, cd);
+      EXPECT_EQ(wv, w.value(r));
+      EXPECT_EQ(wd, w.derivative(r));
+      EXPECT_EQ(cv, c.value(r));
+      EXPECT_EQ(cd, c.derivative(r));
+    }
+  }
+}
+
 TEST(Kernel, FromNameRefusesUnknownNames) {
   for (const char* name : {"", "gaussian", "quintic", "Wendland_C2", "wendland_c2 ", "cubic"})
     EXPECT_THROW(Kernel::from_name(name, 0.01), std::invalid_argument) << "'" << name << "'";
