@@ -35,7 +35,8 @@ void CellGrid::build(std::span<const Vec2> positions, double radius) {
   if (cells > 64 * (n + 1024)) throw std::runtime_error("particle cloud too sparse for the cell grid");
 
   // Counting sort: count, prefix-sum, scatter (stable, so equal cells keep index order).
-  std::vector<int> cell_of(n);
+  std::vector<int>& cell_of = cell_of_;
+  cell_of.resize(n);
   cell_start_.assign(cells + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
     cell_of[i] = cell_y(positions[i].y()) * nx_ + cell_x(positions[i].x());
@@ -43,30 +44,43 @@ void CellGrid::build(std::span<const Vec2> positions, double radius) {
   }
   for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
   sorted_.resize(n);
-  std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
-  for (std::size_t i = 0; i < n; ++i) sorted_[static_cast<std::size_t>(fill[cell_of[i]]++)] = i;
+  sorted_position_.resize(n);
+  fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto k = static_cast<std::size_t>(fill_[static_cast<std::size_t>(cell_of[i])]++);
+    sorted_[k] = i;
+    sorted_position_[k] = positions[i];
+  }
 }
 
 void CellGrid::neighbours(std::span<const Vec2> positions, NeighbourList& out) const {
   const std::size_t n = positions.size();
+  if (n != sorted_.size()) throw std::invalid_argument("CellGrid::neighbours: not the positions the grid was built from");
   out.offset.assign(n + 1, 0);
   // Pass 1 counts, pass 2 fills: no per-thread buffers, and the result does not
   // depend on the thread count.
+  // `positions` must be those the grid was built from (their cell-ordered copy is read).
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     int count = 0;
-    for_each_near(positions[i], positions, [&](std::size_t j) { count += (j != i); });
+    for_each_slot_near(positions[i], i, [&](std::size_t) { ++count; });
     out.offset[i + 1] = count;
   }
   for (std::size_t i = 0; i < n; ++i) out.offset[i + 1] += out.offset[i];
   out.index.resize(static_cast<std::size_t>(out.offset[n]));
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    int k = out.offset[i];
-    for_each_near(positions[i], positions, [&](std::size_t j) {
-      if (j != i) out.index[static_cast<std::size_t>(k++)] = static_cast<int>(j);
-    });
-    std::sort(out.index.begin() + out.offset[i], out.index.begin() + out.offset[i + 1]);
+    int* list = out.index.data() + out.offset[i];
+    int m = 0;
+    for_each_slot_near(positions[i], i, [&](std::size_t k) { list[m++] = static_cast<int>(sorted_[k]); });
+    // Insertion sort: a few tens of distinct indices, partly in order already (cells of a
+    // row come in index order when the particles were reordered by cell).
+    for (int a = 1; a < m; ++a) {
+      const int v = list[a];
+      int b = a;
+      for (; b > 0 && list[b - 1] > v; --b) list[b] = list[b - 1];
+      list[b] = v;
+    }
   }
 }
 

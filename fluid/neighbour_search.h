@@ -2,6 +2,7 @@
 // Cell-linked-list neighbour search (counting sort into square cells of the search
 // radius), producing compressed neighbour lists. The same cell order is offered to
 // ParticleSet::reorder so that particles close in space sit close in memory.
+#include <algorithm>
 #include <span>
 #include <vector>
 
@@ -37,12 +38,34 @@ class CellGrid {
   int cell_x(double x) const;
   int cell_y(double y) const;
 
+  /// Calls f(k) for every slot k of sorted_ within the radius of x, other than particle
+  /// `self`: the cells of one grid row are contiguous in sorted_, so the 3 × 3 block around
+  /// x is three runs of slots read from the cell-ordered copy of the positions.
+  template <class F>
+  void for_each_slot_near(const Vec2& x, std::size_t self, F&& f) const;
+
   double radius_ = 0.0;
   Vec2 origin_ = Vec2::Zero();
   int nx_ = 0, ny_ = 0;
   std::vector<int> cell_start_;       ///< size nx*ny + 1
   std::vector<std::size_t> sorted_;   ///< particle indices grouped by cell
+  std::vector<Vec2> sorted_position_; ///< positions in the order of sorted_
+  std::vector<int> cell_of_, fill_;   ///< work space of build(), kept across calls
 };
+
+template <class F>
+void CellGrid::for_each_slot_near(const Vec2& x, std::size_t self, F&& f) const {
+  const int cx = cell_x(x.x()), cy = cell_y(x.y());
+  const double r2 = radius_ * radius_;
+  const int x0 = std::max(cx - 1, 0), x1 = std::min(cx + 1, nx_ - 1);
+  for (int iy = std::max(cy - 1, 0); iy <= std::min(cy + 1, ny_ - 1); ++iy) {
+    const int end = cell_start_[static_cast<std::size_t>(iy * nx_ + x1 + 1)];
+    for (int k = cell_start_[static_cast<std::size_t>(iy * nx_ + x0)]; k < end; ++k) {
+      const auto ks = static_cast<std::size_t>(k);
+      if ((sorted_position_[ks] - x).squaredNorm() < r2 && sorted_[ks] != self) f(ks);
+    }
+  }
+}
 
 template <class F>
 void CellGrid::for_each_near(const Vec2& x, std::span<const Vec2> positions, F&& f) const {
