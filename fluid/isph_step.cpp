@@ -225,20 +225,23 @@ void IsphStep::assemble_pressure(ParticleSet& ps, double dt, StepReport& report)
   density_ratio_.assign(relax ? n : 0, 1.0);
   correction_.resize(n);
   auto t0 = Clock::now();
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!is_fluid(ps.kind[i])) continue;
-    const auto nbrs = neighbours_.of(i);
-    const auto active = [&](int j) { return active_[static_cast<std::size_t>(j)] != 0; };
-    // Lᵢ at r* serves both ∇·u* here and ∇P in correct(): same positions, same stencil.
-    const Mat2& L = correction_[i] = kernel_gradient_correction(x[i], x, nbrs, params_.kernel, volume, active);
-    if (ps.free_surface[i]) continue;
-    divergence_[i] = corrected_divergence(i, x, nbrs, params_.kernel, volume, L, active,
-                                          [&](std::size_t j) { return u_star_[j]; });
-    if (relax) {
-      double sigma = volume * params_.kernel.value(0.0);
-      for (int j : nbrs) sigma += volume * params_.kernel.value((x[i] - x[static_cast<std::size_t>(j)]).norm());
-      density_ratio_[i] = sigma / sigma0_;
+#pragma omp parallel
+  {
+    std::vector<NeighbourGradient> taken;  // the kernel gradients of Lᵢ, reused by ∇·u*
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!is_fluid(ps.kind[i])) continue;
+      const auto nbrs = neighbours_.of(i);
+      const auto active = [&](int j) { return active_[static_cast<std::size_t>(j)] != 0; };
+      // Lᵢ at r* serves both ∇·u* here and ∇P in correct(): same positions, same stencil.
+      const Mat2& L = correction_[i] = kernel_gradient_correction(x[i], x, nbrs, params_.kernel, volume, active, taken);
+      if (ps.free_surface[i]) continue;
+      divergence_[i] = corrected_divergence(i, taken, volume, L, [&](std::size_t j) { return u_star_[j]; });
+      if (relax) {
+        double sigma = volume * params_.kernel.value(0.0);
+        for (int j : nbrs) sigma += volume * params_.kernel.value((x[i] - x[static_cast<std::size_t>(j)]).norm());
+        density_ratio_[i] = sigma / sigma0_;
+      }
     }
   }
   times_.operators += seconds_since(t0);
@@ -410,8 +413,13 @@ void IsphStep::shift(ParticleSet& ps, double dt) {
     for (int j : neighbours_.of(i)) {
       if (!active_[static_cast<std::size_t>(j)]) continue;
       const Vec2 rij = x[i] - x[static_cast<std::size_t>(j)];
-      const double w = params_.kernel.value(rij.norm()) / w_dx;
-      gc += volume * (1.0 + shifting_r * w * w * w * w) * kernel_gradient(rij, params_.kernel);
+      // W and ∇W from one distance and one kernel evaluation (= value() and kernel_gradient()).
+      const double r = rij.norm();
+      double wr = 0.0, dw = 0.0;
+      params_.kernel.value_and_derivative(r, wr, dw);
+      const double w = wr / w_dx;
+      const Vec2 grad_w = r <= 0.0 ? Vec2(Vec2::Zero()) : Vec2((dw / r) * rij);
+      gc += volume * (1.0 + shifting_r * w * w * w * w) * grad_w;
     }
     Vec2 dr = -params_.shifting * h * ps.velocity[i].norm() * dt * gc;
     if (ps.free_surface[i]) {

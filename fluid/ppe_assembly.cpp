@@ -1,6 +1,7 @@
 #include "fluid/ppe_assembly.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 
 #include <omp.h>
@@ -17,21 +18,19 @@ class RowBuilder {
  public:
   RowBuilder(const PpeInputs& in, const std::vector<int>& unknown_of) : in_(in), unknown_of_(unknown_of) {}
 
-  void reset() { entries_.clear(); pending_.clear(); rhs_ = 0.0; }
+  /// Starts a row of at most `capacity` entries.
+  void reset(std::size_t capacity) {
+    if (entries_.size() < capacity) entries_.resize(capacity);
+    size_ = 0;
+    pending_.clear();
+    rhs_ = 0.0;
+    folded_dummy_ = false;
+  }
   /// Adds c·P_j to the row's left-hand side.
   void add(std::size_t j, double c) {
     if (c == 0.0) return;  // pairs in the search skin but outside the kernel support
-    const ParticleSet& ps = in_.particles;
-    if (is_dummy(ps.kind[j])) {
-      const int w = ps.wall_of[j];
-      if (w < 0) return;  // an orphan dummy has P = 0
-      const auto ws = static_cast<std::size_t>(w);
-      rhs_ -= c * dummy_pressure_offset(in_.wall_gradient[ws], in_.position[j], in_.position[ws]);
-      if (ps.kind[ws] == Kind::body_wall) pending_.push_back({0, w, -c * (in_.position[j] - in_.position[ws])});
-      entries_.push_back({unknown_of_[ws], c});
-    } else {
-      entries_.push_back({unknown_of_[j], c});
-    }
+    if (is_dummy(in_.particles.kind[j])) add_dummy(j, c);
+    else entries_[size_++] = {unknown_of_[j], c};
   }
   void add_rhs(double v) { rhs_ += v; }
   /// A right-hand side q·∇P_w in the imposed gradient of wall particle w: the Neumann
@@ -44,15 +43,26 @@ class RowBuilder {
   /// columns and values out; returns their number.
   int finish(double sign, int row, int* column, double* value, double& rhs, std::vector<WallGradientTerm>& terms) {
     for (const WallGradientTerm& t : pending_) terms.push_back({row, t.wall, sign * t.q});
-    std::sort(entries_.begin(), entries_.end(),
-              [](const Entry& a, const Entry& b) { return a.column < b.column; });
+    const auto by_column = [](const Entry& a, const Entry& b) { return a.column < b.column; };
+    const Entry* sorted = entries_.data();
+    if (folded_dummy_) {
+      // A wall's column can collect three or more entries (the wall and its dummies, from
+      // each loop): their sum depends on the order std::sort leaves them in, so sort.
+      std::sort(entries_.data(), entries_.data() + size_, by_column);
+    } else {
+      // Without dummies every column holds at most two entries, one per loop over the
+      // neighbours, whose sum a + b does not depend on their order; and each loop adds its
+      // columns in increasing order (neighbours are sorted, unknowns numbered in particle
+      // order). Merging these runs gives what sorting would, bit for bit, in linear time.
+      sorted = merge_runs(by_column);
+    }
     int n = 0;
-    for (const Entry& e : entries_) {
-      if (n > 0 && column[n - 1] == e.column) {
-        value[n - 1] += sign * e.value;
+    for (const Entry* e = sorted; e != sorted + size_; ++e) {
+      if (n > 0 && column[n - 1] == e->column) {
+        value[n - 1] += sign * e->value;
       } else {
-        column[n] = e.column;
-        value[n++] = sign * e.value;
+        column[n] = e->column;
+        value[n++] = sign * e->value;
       }
     }
     rhs = sign * rhs_;
@@ -60,11 +70,60 @@ class RowBuilder {
   }
 
  private:
+  /// A dummy's coefficient goes to its wall particle's column, its offset (17) to the
+  /// right-hand side.
+  [[gnu::noinline]] void add_dummy(std::size_t j, double c) {
+    const ParticleSet& ps = in_.particles;
+    const int w = ps.wall_of[j];
+    if (w < 0) return;  // an orphan dummy has P = 0
+    const auto ws = static_cast<std::size_t>(w);
+    rhs_ -= c * dummy_pressure_offset(in_.wall_gradient[ws], in_.position[j], in_.position[ws]);
+    if (ps.kind[ws] == Kind::body_wall) pending_.push_back({0, w, -c * (in_.position[j] - in_.position[ws])});
+    entries_[size_++] = {unknown_of_[ws], c};
+    folded_dummy_ = true;
+  }
+
+  /// Sorts entries_[0, size_), runs of increasing columns, by merging the runs (between
+  /// entries_ and merged_); returns where the sorted entries are.
+  template <class Less>
+  const Entry* merge_runs(Less less) {
+    const std::size_t n = size_;
+    starts_.clear();
+    starts_.push_back(0);
+    for (std::size_t k = 1; k < n; ++k)
+      if (!less(entries_[k - 1], entries_[k])) starts_.push_back(k);
+    starts_.push_back(n);
+    if (merged_.size() < n) merged_.resize(entries_.size());
+    Entry* from = entries_.data();
+    Entry* to = merged_.data();
+    while (starts_.size() > 2) {
+      std::size_t kept = 1;
+      for (std::size_t r = 0; r + 1 < starts_.size(); r += 2) {
+        const std::size_t s0 = starts_[r], s1 = starts_[r + 1];
+        const std::size_t s2 = r + 2 < starts_.size() ? starts_[r + 2] : s1;
+        std::merge(from + s0, from + s1, from + s1, from + s2, to + s0, less);
+        starts_[kept++] = s2;
+      }
+      starts_.resize(kept);
+      std::swap(from, to);
+    }
+    return from;
+  }
+
   const PpeInputs& in_;
   const std::vector<int>& unknown_of_;
-  std::vector<Entry> entries_;
+  std::vector<Entry> entries_, merged_;  ///< entries_[0, size_) is the row being built
+  std::size_t size_ = 0;
+  std::vector<std::size_t> starts_;
   std::vector<WallGradientTerm> pending_;
   double rhs_ = 0.0;
+  bool folded_dummy_ = false;  ///< a dummy's coefficient went into its wall's column
+};
+
+/// A neighbour with a value computed once and used by a second pass over the row.
+struct Cached {
+  std::size_t j;
+  Vec2 v;
 };
 
 }  // namespace
@@ -107,9 +166,11 @@ void assemble_ppe(const PpeInputs& in, const FluidParameters& p, double dt, PpeS
   out.thread_terms.resize(static_cast<std::size_t>(omp_get_max_threads()));
   for (auto& t : out.thread_terms) t.clear();
 
+  const double support2 = support * support;
 #pragma omp parallel reduction(+ : dry, singular, extrapolated)
   {
     RowBuilder row(in, out.unknown_of);
+    std::vector<Cached> cached;  // per row: values of a first pass over the neighbours
     std::vector<WallGradientTerm>& terms = out.thread_terms[static_cast<std::size_t>(omp_get_thread_num())];
 #pragma omp for schedule(static)
     for (std::size_t r = 0; r < rows; ++r) {
@@ -117,7 +178,7 @@ void assemble_ppe(const PpeInputs& in, const FluidParameters& p, double dt, PpeS
       const auto nbrs = in.neighbours.of(i);
       const Kind ki = ps.kind[i];
       const SfdiMoment& m = in.moment[i];
-      row.reset();
+      row.reset(2 * nbrs.size() + 1);  // Laplacian and SFDI loops, and the diagonal
       double sign = 1.0;
       const auto active = [&](std::size_t j) { return in.active[j] != 0; };
       if (is_fluid(ki) && ps.free_surface[i]) {
@@ -139,28 +200,37 @@ void assemble_ppe(const PpeInputs& in, const FluidParameters& p, double dt, PpeS
         row.add(i, diag);
       } else if (is_fluid(ki)) {
         // Eq. (10): Σⱼ aᵢⱼ (Pᵢ − Pⱼ + rⱼᵢ·∇Pᵢ) — the Shao–Lo Laplacian made exact for
-        // linear P on truncated supports by its SFDI first-order term.
+        // linear P on truncated supports by its SFDI first-order term. One pass evaluates
+        // each pair's distance and kernel once, for its Laplacian weight aᵢⱼ and its SFDI
+        // stencil vector; the second adds the first-order term, which needs s = Σ aᵢⱼ rᵢⱼ.
+        // Same arithmetic, in the same order, as laplacian_weight and sfdi_weight.
         double diag = 0.0;
         Vec2 s = Vec2::Zero();
+        const bool corrected = p.laplacian_correction && !m.singular;
+        cached.clear();
         for (int j : nbrs) {
           const auto js = static_cast<std::size_t>(j);
+          if (!active(js)) continue;
           const Vec2 rij = x[i] - x[js];
-          if (!active(js) || rij.squaredNorm() >= support * support) continue;
-          const double a = lap_scale * laplacian_weight(rij, kernel, volume, eta2);
-          diag += a;
-          row.add(js, -a);
-          s -= a * rij;
+          const double r2 = rij.squaredNorm();
+          const double r = std::sqrt(r2);
+          double w = 0.0, dw = 0.0;
+          kernel.value_and_derivative(r, w, dw);
+          if (r2 < support2) {
+            const double a = lap_scale * laplacian_weight_from(r2, r, dw, volume, eta2);
+            diag += a;
+            row.add(js, -a);
+            s -= a * rij;
+          }
+          if (corrected) cached.push_back({js, sfdi_weight_from(m.inverse, x[js] - x[i], r2, w)});
         }
-        if (!p.laplacian_correction) {
-        } else if (!m.singular) {
-          for (int j : nbrs) {
-            const auto js = static_cast<std::size_t>(j);
-            if (!active(js)) continue;
-            const double c = s.dot(sfdi_weight(m.inverse, x[js] - x[i], kernel));
-            row.add(js, c);
+        if (corrected) {
+          for (const Cached& e : cached) {
+            const double c = s.dot(e.v);
+            row.add(e.j, c);
             diag -= c;
           }
-        } else {
+        } else if (p.laplacian_correction) {
           ++singular;
         }
         row.add(i, diag);
@@ -177,6 +247,7 @@ void assemble_ppe(const PpeInputs& in, const FluidParameters& p, double dt, PpeS
         // positive weight (P_w a weighted mean of its neighbours minus the imposed jump),
         // → 0 when the diagonal vanishes (a nearly singular row).
         double sum_c = 0.0, sum_abs = 0.0;
+        cached.clear();  // the coefficients cₖ (in v.x()), for the row itself
         if (wet && !m.singular)
           for (int j : nbrs) {
             const auto js = static_cast<std::size_t>(j);
@@ -184,17 +255,16 @@ void assemble_ppe(const PpeInputs& in, const FluidParameters& p, double dt, PpeS
             const double c = nw.dot(sfdi_weight(m.inverse, x[js] - x[i], kernel));
             sum_c += c;
             sum_abs += std::abs(c);
+            cached.push_back({js, Vec2(c, 0.0)});
           }
         if (!wet) {
           ++dry;
           row.add(i, 1.0);  // a dry wall carries the atmospheric pressure, P = 0
         } else if (!m.singular && sum_c >= min_wall_row_quality * sum_abs) {
           double diag = 0.0;
-          for (int j : nbrs) {
-            const auto js = static_cast<std::size_t>(j);
-            if (!active(js) || !sfdi_uses(ki, ps.kind[js])) continue;
-            const double c = nw.dot(sfdi_weight(m.inverse, x[js] - x[i], kernel));
-            row.add(js, c);
+          for (const Cached& e : cached) {
+            const double c = e.v.x();
+            row.add(e.j, c);
             diag -= c;
           }
           row.add(i, diag);
@@ -207,18 +277,19 @@ void assemble_ppe(const PpeInputs& in, const FluidParameters& p, double dt, PpeS
           // convex combination of the fluid pressures that cannot amplify them, with the
           // same imposed gradient (16), so it is exact for the hydrostatic field too.
           double w_sum = 0.0;
+          cached.clear();  // W_wf (in v.x())
           for (int j : nbrs) {
             const auto js = static_cast<std::size_t>(j);
             if (!is_fluid(ps.kind[js]) || !active(js)) continue;
-            w_sum += kernel.value((x[js] - x[i]).norm());
+            const double w = kernel.value((x[js] - x[i]).norm());
+            w_sum += w;
+            cached.push_back({js, Vec2(w, 0.0)});
           }
           if (w_sum > 0.0) {
-            for (int j : nbrs) {
-              const auto js = static_cast<std::size_t>(j);
-              if (!is_fluid(ps.kind[js]) || !active(js)) continue;
-              const double w = kernel.value((x[js] - x[i]).norm()) / w_sum;
-              row.add(js, -w);
-              row.add_wall_rhs(i, w * (x[i] - x[js]));
+            for (const Cached& e : cached) {
+              const double w = e.v.x() / w_sum;
+              row.add(e.j, -w);
+              row.add_wall_rhs(i, w * (x[i] - x[e.j]));
             }
           }
           row.add(i, 1.0);

@@ -48,6 +48,12 @@ inline Vec2 sfdi_weight(const Mat2& m_inv, const Vec2& d, const Kernel& kernel) 
   return (w / r2) * (m_inv * d);
 }
 
+/// The same from r² = |d|² and w = W(√r²) already at hand (identical result).
+inline Vec2 sfdi_weight_from(const Mat2& m_inv, const Vec2& d, double r2, double w) {
+  if (r2 <= 0.0) return Vec2::Zero();
+  return (w / r2) * (m_inv * d);
+}
+
 /// SFDI gradient of a scalar field f at particle i, eq. (12).
 template <class Use, class Field>
 Vec2 sfdi_gradient(const Vec2& xi, double fi, const SfdiMoment& m, std::span<const Vec2> x,

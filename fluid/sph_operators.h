@@ -3,6 +3,7 @@
 // neighbour list. Vⱼ = dx² for every particle (uniform initial lattice).
 #include <cmath>
 #include <span>
+#include <vector>
 
 #include "fluid/kernel.h"
 #include "fluid/vec2.h"
@@ -30,6 +31,47 @@ Mat2 kernel_gradient_correction(const Vec2& xi, std::span<const Vec2> x, std::sp
   const double det = b.determinant();
   if (!(std::abs(det) > 1.0e-6 * b.squaredNorm())) return Mat2::Identity();
   return b.inverse();
+}
+
+/// A neighbour j with its kernel gradient ∇ᵢWᵢⱼ, kept by the caller for a second operator
+/// at the same particle (so that each pair's kernel is evaluated once).
+struct NeighbourGradient {
+  int j;
+  Vec2 g;
+};
+
+/// kernel_gradient_correction, recording (j, ∇ᵢWᵢⱼ) of every neighbour taken, in order, in
+/// `taken` (cleared first); the same result, bit for bit.
+template <class Use>
+Mat2 kernel_gradient_correction(const Vec2& xi, std::span<const Vec2> x, std::span<const int> nbrs,
+                                const Kernel& kernel, double volume, Use&& use,
+                                std::vector<NeighbourGradient>& taken) {
+  taken.clear();
+  Mat2 b = Mat2::Zero();
+  for (int j : nbrs) {
+    if (!use(j)) continue;
+    const Vec2 rij = xi - x[static_cast<std::size_t>(j)];
+    const Vec2 g = kernel_gradient(rij, kernel);
+    taken.push_back({j, g});
+    b.noalias() -= volume * g * rij.transpose();
+  }
+  const double det = b.determinant();
+  if (!(std::abs(det) > 1.0e-6 * b.squaredNorm())) return Mat2::Identity();
+  return b.inverse();
+}
+
+/// corrected_divergence over the neighbours and kernel gradients recorded above; the same
+/// result, bit for bit.
+template <class Velocity>
+double corrected_divergence(std::size_t i, std::span<const NeighbourGradient> taken, double volume, const Mat2& L,
+                            Velocity&& u) {
+  double div = 0.0;
+  const Vec2 ui = u(i);
+  for (const NeighbourGradient& t : taken) {
+    const Vec2 g = L * t.g;
+    div += volume * (u(static_cast<std::size_t>(t.j)) - ui).dot(g);
+  }
+  return div;
 }
 
 /// Corrected divergence ∇·uᵢ = Σⱼ Vⱼ (uⱼ − uᵢ)·Lᵢ∇ᵢWᵢⱼ, eq. (8).
@@ -89,10 +131,14 @@ Vec2 concentration_gradient(std::size_t i, std::span<const Vec2> x, std::span<co
 
 /// Shao & Lo (2003) Laplacian weight aᵢⱼ = 2Vⱼ rᵢⱼ·∇ᵢWᵢⱼ/(|rᵢⱼ|² + η²) of eq. (9),
 /// so that ∇²Pᵢ ≈ Σⱼ aᵢⱼ (Pᵢ − Pⱼ); aᵢⱼ ≤ 0.
+/// The same from |rᵢⱼ|², |rᵢⱼ| = √|rᵢⱼ|² and W'(|rᵢⱼ|) already at hand (identical result).
+inline double laplacian_weight_from(double r2, double r, double dw, double volume, double eta2) {
+  return 2.0 * volume * r * dw / (r2 + eta2);
+}
 inline double laplacian_weight(const Vec2& rij, const Kernel& kernel, double volume, double eta2) {
   const double r2 = rij.squaredNorm();
   const double r = std::sqrt(r2);
-  return 2.0 * volume * r * kernel.derivative(r) / (r2 + eta2);
+  return laplacian_weight_from(r2, r, kernel.derivative(r), volume, eta2);
 }
 
 /// Morris et al. (1997) viscous acceleration ν∇²uᵢ = Σⱼ aᵢⱼ (uᵢ − uⱼ) ν, eq. (13).
