@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <type_traits>
 
 #include "fluid/sph_operators.h"
 #include "fluid/wall_traction.h"
@@ -467,6 +468,22 @@ void IsphStep::finish_step(ParticleSet& ps, StepReport& report) {
   shift(ps, dt_);
   for (std::size_t i = 0; i < ps.size(); ++i) report.free_surface += ps.free_surface[i];
   times_.rest += seconds_since(t0);
+}
+
+StepMemory IsphStep::memory_use() const {
+  const auto bytes = [](const auto& v) { return v.capacity() * sizeof(typename std::decay_t<decltype(v)>::value_type); };
+  StepMemory m;
+  m.neighbours = grid_.memory_bytes() + bytes(neighbours_.offset) + bytes(neighbours_.index);
+  m.work_arrays = bytes(x_star_) + bytes(u_star_) + bytes(surface_normal_) + bytes(grad_c_) + bytes(wall_gradient_) +
+                  bytes(wall_acceleration_used_) + bytes(gradient_change_) + bytes(divergence_) + bytes(density_ratio_) +
+                  bytes(moment_) + bytes(correction_) + bytes(active_);
+  const SparseMatrixR& a = ppe_.matrix;
+  m.ppe_system = static_cast<std::size_t>(a.data().allocatedSize()) * (sizeof(double) + sizeof(int)) +
+                 static_cast<std::size_t>(a.outerSize() + 1) * sizeof(int) +
+                 static_cast<std::size_t>(ppe_.rhs.size() + solution_.size()) * sizeof(double) + bytes(ppe_.unknown_of) +
+                 bytes(ppe_.particle_of) + bytes(ppe_.bound) + bytes(ppe_.row_size) + bytes(ppe_.body_wall_terms);
+  for (const auto& t : ppe_.thread_terms) m.ppe_system += bytes(t);
+  return m;
 }
 
 StepReport IsphStep::advance(ParticleSet& ps, double dt) {

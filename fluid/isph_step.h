@@ -32,6 +32,14 @@ struct StepReport {
   bool direct_fallback = false;   ///< the iterative PPE solve failed and UMFPACK took over
 };
 
+/// Bytes held by an IsphStep between steps (capacities of its arrays), for the benchmark.
+struct StepMemory {
+  std::size_t neighbours = 0;   ///< neighbour lists (CSR) and the cell grid
+  std::size_t work_arrays = 0;  ///< per-particle arrays of the step (r*, u*, Lᵢ, M⁻¹, …)
+  std::size_t ppe_system = 0;   ///< PPE matrix storage, right-hand side, numbering, solution, body-wall terms
+  std::size_t total() const { return neighbours + work_arrays + ppe_system; }
+};
+
 class IsphStep {
  public:
   explicit IsphStep(FluidParameters params);
@@ -71,6 +79,8 @@ class IsphStep {
 
   const FluidParameters& parameters() const { return params_; }
   const PhaseTimes& times() const { return times_; }
+  /// What the step's own storage takes (the solver's transient vectors are not counted).
+  StepMemory memory_use() const;
   /// Number density σ₀ of a full lattice support, the reference of the relaxation source.
   double reference_density() const { return sigma0_; }
 

@@ -84,6 +84,11 @@ void CellGrid::neighbours(std::span<const Vec2> positions, NeighbourList& out) c
   }
 }
 
+std::size_t CellGrid::memory_bytes() const {
+  return cell_start_.capacity() * sizeof(int) + sorted_.capacity() * sizeof(std::size_t) +
+         sorted_position_.capacity() * sizeof(Vec2) + (cell_of_.capacity() + fill_.capacity()) * sizeof(int);
+}
+
 NeighbourList brute_force_neighbours(std::span<const Vec2> positions, double radius) {
   NeighbourList out;
   const std::size_t n = positions.size();

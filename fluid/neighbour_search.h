@@ -33,6 +33,8 @@ class CellGrid {
   void for_each_near(const Vec2& x, std::span<const Vec2> positions, F&& f) const;
 
   double radius() const { return radius_; }
+  /// Bytes held by the grid's arrays (their capacities).
+  std::size_t memory_bytes() const;
 
  private:
   int cell_x(double x) const;
