@@ -2,6 +2,7 @@
 
 #include <omp.h>
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cstdint>
@@ -10,10 +11,13 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <sstream>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include "fluid/isph_step.h"
@@ -32,11 +36,29 @@ struct Options {
   std::string case_file;
   std::string state_out;  ///< empty: none
   bool seed_walls = false;
+  // Scaling mode: one child process per (size, threads, repeat).
+  bool scaling = false;
+  std::vector<long> sizes = {20000, 80000, 320000};
+  std::vector<int> thread_counts = {1, 2};
+  int repeat = 1;
 };
+
+std::vector<long> parse_list(const std::string& text) {
+  std::vector<long> v;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t end = std::min(text.find(',', start), text.size());
+    v.push_back(std::stol(text.substr(start, end - start)));
+    start = end + 1;
+  }
+  return v;
+}
 
 void usage(std::ostream& out) {
   out << "usage: isphbs_bench --steps N --particles P [--threads T] [--warmup W] [--dt S]\n"
          "                    [--json FILE|-] [--case FILE] [--seed-walls] [--state-out FILE]\n"
+         "       isphbs_bench --scaling [--sizes 20000,80000,320000] [--thread-counts 1,2] [--repeat R]\n"
+         "                    [--steps N] [--warmup W] [--json FILE|-] [--case FILE] [--seed-walls]\n"
          "       isphbs_bench [google benchmark options]   (micro-benchmarks)\n"
          "Run with OMP_WAIT_POLICY=passive on shared cores.\n";
 }
@@ -53,6 +75,10 @@ Options parse(int argc, char** argv) {
       o.seed_walls = true;
       continue;
     }
+    if (a == "--scaling") {
+      o.scaling = true;
+      continue;
+    }
     if (i + 1 >= argc) throw std::invalid_argument("missing value after " + std::string(a));
     const char* v = argv[++i];
     if (a == "--steps") o.steps = std::stol(v);
@@ -63,8 +89,18 @@ Options parse(int argc, char** argv) {
     else if (a == "--json") o.json = v;
     else if (a == "--case") o.case_file = v;
     else if (a == "--state-out") o.state_out = v;
+    else if (a == "--sizes") o.sizes = parse_list(v);
+    else if (a == "--thread-counts") {
+      o.thread_counts.clear();
+      for (long t : parse_list(v)) o.thread_counts.push_back(static_cast<int>(t));
+    } else if (a == "--repeat") o.repeat = std::stoi(v);
     else throw std::invalid_argument("unknown option " + std::string(a));
   }
+  for (long n : o.sizes)
+    if (n < 100) throw std::invalid_argument("need --sizes >= 100");
+  for (int t : o.thread_counts)
+    if (t < 1) throw std::invalid_argument("need --thread-counts >= 1");
+  if (o.repeat < 1) throw std::invalid_argument("need --repeat >= 1");
   if (o.steps < 1 || o.particles < 100 || o.threads < 0 || o.warmup < 0 || !(o.dt > 0.0))
     throw std::invalid_argument("need --steps >= 1, --particles >= 100, --threads >= 0, --warmup >= 0, --dt > 0");
   return o;
@@ -77,6 +113,25 @@ double peak_rss_bytes() {
   while (std::getline(status, line))
     if (line.rfind("VmHWM:", 0) == 0) return 1024.0 * std::strtod(line.c_str() + 6, nullptr);  // "kB"
   return 0.0;
+}
+
+/// Resident set size now (VmRSS) in bytes, 0 if unavailable.
+double current_rss_bytes() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line))
+    if (line.rfind("VmRSS:", 0) == 0) return 1024.0 * std::strtod(line.c_str() + 6, nullptr);  // "kB"
+  return 0.0;
+}
+
+/// Bytes held by the particle arrays (capacities).
+double particle_bytes(const ParticleSet& ps) {
+  const auto b = [](const auto& v) {
+    return static_cast<double>(v.capacity() * sizeof(typename std::decay_t<decltype(v)>::value_type));
+  };
+  return b(ps.position) + b(ps.velocity) + b(ps.pressure) + b(ps.kind) + b(ps.body) + b(ps.free_surface) +
+         b(ps.pressure_gradient) + b(ps.normal) + b(ps.area) + b(ps.acceleration) + b(ps.wall_of) + b(ps.local) +
+         b(ps.local_normal);
 }
 
 /// User + system CPU seconds of the whole process (all threads).
@@ -124,11 +179,95 @@ PhaseTimes minus(const PhaseTimes& a, const PhaseTimes& b) {
           a.ppe_solve - b.ppe_solve, a.rest - b.rest};
 }
 
+/// Scaling mode: every (size, thread count) pair timed in a fresh child process of this
+/// executable (so that each has its own peak memory and cache state), `repeat` times; the
+/// fastest repeat counts (on shared cores the slower ones measure the neighbours).
+int run_scaling(const Options& o) {
+  char exe[4096];
+  const ssize_t len = readlink("/proc/self/exe", exe, sizeof exe - 1);
+  if (len <= 0) {
+    std::cerr << "isphbs_bench: cannot find its own executable\n";
+    return 1;
+  }
+  exe[len] = '\0';
+  const std::string tmp = "/tmp/isphbs_bench_scaling_" + std::to_string(getpid()) + ".json";
+  nlohmann::ordered_json runs = nlohmann::ordered_json::array(), best = nlohmann::ordered_json::object();
+  std::map<std::pair<long, int>, double> us;  // (size, threads) → fastest µs per particle-step
+  for (long n : o.sizes)
+    for (int t : o.thread_counts)
+      for (int r = 0; r < o.repeat; ++r) {
+        std::ostringstream cmd;
+        cmd << '"' << exe << "\" --steps " << o.steps << " --warmup " << o.warmup << " --particles " << n
+            << " --threads " << t << " --dt " << o.dt << " --json " << tmp;
+        if (!o.case_file.empty()) cmd << " --case \"" << o.case_file << '"';
+        if (o.seed_walls) cmd << " --seed-walls";
+        cmd << " > /dev/null";
+        if (std::system(cmd.str().c_str()) != 0) {
+          std::cerr << "isphbs_bench: failed: " << cmd.str() << '\n';
+          return 1;
+        }
+        std::ifstream in(tmp);
+        const nlohmann::ordered_json j = nlohmann::ordered_json::parse(in);
+        const double wall = j["wall_seconds"].get<double>(), cpu = j["cpu_seconds"].get<double>();
+        nlohmann::ordered_json row = {{"target_fluid", n},
+                                      {"particles", j["particles"]["total"]},
+                                      {"threads", t},
+                                      {"repeat", r},
+                                      {"us_per_particle_step", j["us_per_particle_step"]},
+                                      {"cpu_utilisation", cpu / (wall * t)},
+                                      {"load_average_before", j["load_average_before"]},
+                                      {"ppe_iterations_mean", j["ppe_iterations_mean"]},
+                                      {"peak_memory_bytes_per_particle", j["peak_memory_bytes_per_particle"]},
+                                      {"state_digest", j["state_digest"]}};
+        const double total = j["us_per_particle_step"]["total"].get<double>();
+        const auto key = std::make_pair(n, t);
+        if (!us.count(key) || total < us[key]) us[key] = total;
+        runs.push_back(row);
+        if (o.json != "-")
+          std::printf("%7ld fluid, %d thread%s, repeat %d: %.3f us/particle-step (CPU utilisation %.2f, load %.2f)\n", n,
+                      t, t > 1 ? "s" : "", r, total, cpu / (wall * t), j["load_average_before"].get<double>());
+      }
+  std::remove(tmp.c_str());
+  nlohmann::ordered_json summary = nlohmann::ordered_json::array();
+  for (long n : o.sizes) {
+    nlohmann::ordered_json s = {{"target_fluid", n}};
+    for (int t : o.thread_counts) s["us_per_particle_step_" + std::to_string(t) + "_threads"] = us[{n, t}];
+    if (o.thread_counts.size() > 1)
+      s["speedup_" + std::to_string(o.thread_counts.back()) + "_vs_" + std::to_string(o.thread_counts.front())] =
+          us[{n, o.thread_counts.front()}] / us[{n, o.thread_counts.back()}];
+    summary.push_back(s);
+  }
+  nlohmann::ordered_json growth = nlohmann::ordered_json::object();
+  if (o.sizes.size() > 1)
+    for (int t : o.thread_counts)
+      growth[std::to_string(t) + "_threads"] = us[{o.sizes.back(), t}] / us[{o.sizes.front(), t}] - 1.0;
+  const nlohmann::ordered_json j = {{"runs", runs},
+                                    {"fastest", summary},
+                                    {"cost_growth_smallest_to_largest", growth},
+                                    {"note", "fastest of the repeats; CPU utilisation well below 1 means shared cores"}};
+  if (o.json == "-") {
+    std::cout << j.dump(2) << '\n';
+    return 0;
+  }
+  for (const auto& s : summary) std::printf("%s\n", s.dump().c_str());
+  std::printf("cost growth %ld -> %ld: %s\n", o.sizes.front(), o.sizes.back(), growth.dump().c_str());
+  if (!o.json.empty()) {
+    std::ofstream out(o.json);
+    out << j.dump(2) << '\n';
+    if (!out) {
+      std::cerr << "isphbs_bench: cannot write " << o.json << '\n';
+      return 1;
+    }
+  }
+  return 0;
+}
+
 }  // namespace
 
 bool wants_step_timing(int argc, char** argv) {
   for (int i = 1; i < argc; ++i)
-    if (!std::strcmp(argv[i], "--steps") || !std::strcmp(argv[i], "--particles")) return true;
+    if (!std::strcmp(argv[i], "--steps") || !std::strcmp(argv[i], "--particles") || !std::strcmp(argv[i], "--scaling"))
+      return true;
   return false;
 }
 
@@ -141,9 +280,11 @@ int run_step_timing(int argc, char** argv) {
     usage(std::cerr);
     return 2;
   }
+  if (o.scaling) return run_scaling(o);
   if (o.threads > 0) omp_set_num_threads(o.threads);
   const int threads = omp_get_max_threads();
 
+  const double rss_start = current_rss_bytes();  // executable, libraries, allocator
   const auto setup0 = std::chrono::steady_clock::now();
   const FluidParameters params = still_water_parameters(0.01, o.case_file);
   StillTank tank = make_still_tank(static_cast<std::size_t>(o.particles), params, o.seed_walls);
@@ -246,6 +387,20 @@ int run_step_timing(int argc, char** argv) {
   j["peak_memory_bytes_per_particle"] = peak / total;
   // VmHWM over the timed steps only (null if it could not be reset).
   j["peak_memory_timed_bytes_per_particle"] = peak_reset ? nlohmann::ordered_json(peak_timed / total) : nullptr;
+  // Where it goes, bytes per particle: the process before the tank is built (code,
+  // libraries), the particle arrays, and the step's own storage (capacities, between
+  // steps); the rest of the timed peak is transient (the PPE solver's vectors, per-thread
+  // row buffers) and allocator slack.
+  const StepMemory m = step.memory_use();
+  const double known = rss_start + particle_bytes(ps) + static_cast<double>(m.total());
+  j["memory_bytes_per_particle"] = {{"process_at_start", rss_start / total},
+                                    {"particles", particle_bytes(ps) / total},
+                                    {"neighbours", static_cast<double>(m.neighbours) / total},
+                                    {"step_work_arrays", static_cast<double>(m.work_arrays) / total},
+                                    {"ppe_system", static_cast<double>(m.ppe_system) / total},
+                                    {"transient_and_slack_timed", (peak_timed - known) / total},
+                                    {"peak_timed", peak_timed / total},
+                                    {"peak_with_cold_start", peak / total}};
 
   if (o.json == "-") {
     std::cout << j.dump(2) << '\n';
