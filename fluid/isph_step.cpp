@@ -22,8 +22,9 @@ constexpr double search_skin = 1.1;
 
 /// The fallback solves of a failed PPE solve (solve_system): BiCGSTAB + ILU(0) iterates to
 /// this relative residual (the round-off floor of the PPE is ~1e-11) within this many
-/// iterations; its solution is accepted, like UMFPACK's, at a true residual of at most
-/// max(10 × tolerance, direct_accuracy).
+/// iterations; its solution is accepted only at a true relative residual of at most
+/// direct_accuracy (UMFPACK reaches ~2e-12 on the 80k tank), so that it agrees with the
+/// direct solution to round-off; otherwise UMFPACK solves.
 constexpr double fallback_tolerance = 1.0e-12;
 constexpr int fallback_iterations = 1000;
 constexpr double direct_accuracy = 1.0e-10;
@@ -63,6 +64,37 @@ bool fluid_free_cone(std::size_t i, const Vec2& n, std::span<const Vec2> x, std:
       return false;
   }
   return true;
+}
+
+/// The SFDI moment (11) and the kernel-gradient correction Lᵢ (8) of a fluid particle at
+/// r*, from one evaluation of each pair's distance and kernel. For fluid both run over the
+/// active neighbours, so this is sfdi_moment and kernel_gradient_correction in one loop,
+/// with the same arithmetic in the same order (the same bits). The kernel gradients of Lᵢ
+/// are recorded in `taken` for ∇·u*.
+void fluid_moments(std::size_t i, std::span<const Vec2> x, std::span<const int> nbrs, const Kernel& kernel,
+                   double volume, std::span<const std::uint8_t> active, SfdiMoment& moment, Mat2& correction,
+                   std::vector<NeighbourGradient>& taken) {
+  taken.clear();
+  Mat2 m = Mat2::Zero(), b = Mat2::Zero();
+  const Vec2 xi = x[i];
+  for (int j : nbrs) {
+    const auto js = static_cast<std::size_t>(j);
+    if (!active[js]) continue;
+    const Vec2 rij = xi - x[js];
+    const double r2 = rij.squaredNorm();
+    const double r = std::sqrt(r2);
+    double w = 0.0, dw = 0.0;
+    kernel.value_and_derivative(r, w, dw);
+    if (!(w <= 0.0 || r2 <= 0.0)) {
+      const Vec2 d = x[js] - xi;
+      m.noalias() += (w / r2) * d * d.transpose();
+    }
+    const Vec2 g = r <= 0.0 ? Vec2(Vec2::Zero()) : Vec2((dw / r) * rij);  // kernel_gradient(rij)
+    taken.push_back({j, g});
+    b.noalias() -= volume * g * rij.transpose();
+  }
+  moment = invert_sfdi_moment(m);
+  correction = invert_gradient_correction(b);
 }
 
 }  // namespace
@@ -182,6 +214,7 @@ void IsphStep::compute_sfdi_moments(const ParticleSet& ps, std::span<const Vec2>
   for (std::size_t i = 0; i < n; ++i) {
     const Kind ki = ps.kind[i];
     if (is_dummy(ki)) { moment_[i] = SfdiMoment{}; continue; }
+    if (is_fluid(ki)) continue;  // with Lᵢ in assemble_pressure (fluid_moments)
     moment_[i] = sfdi_moment(x[i], x, neighbours_.of(i), params_.kernel, [&](int j) {
       const auto js = static_cast<std::size_t>(j);
       return active_[js] && sfdi_uses(ki, ps.kind[js]);
@@ -233,9 +266,9 @@ void IsphStep::assemble_pressure(ParticleSet& ps, double dt, StepReport& report)
     for (std::size_t i = 0; i < n; ++i) {
       if (!is_fluid(ps.kind[i])) continue;
       const auto nbrs = neighbours_.of(i);
-      const auto active = [&](int j) { return active_[static_cast<std::size_t>(j)] != 0; };
       // Lᵢ at r* serves both ∇·u* here and ∇P in correct(): same positions, same stencil.
-      const Mat2& L = correction_[i] = kernel_gradient_correction(x[i], x, nbrs, params_.kernel, volume, active, taken);
+      fluid_moments(i, x, nbrs, params_.kernel, volume, active_, moment_[i], correction_[i], taken);
+      const Mat2& L = correction_[i];
       if (ps.free_surface[i]) continue;
       divergence_[i] = corrected_divergence(i, taken, volume, L, [&](std::size_t j) { return u_star_[j]; });
       if (relax) {
@@ -275,12 +308,11 @@ SolveReport IsphStep::solve_system(bool fresh, bool& direct_fallback, double tol
     // at 80k (the cold start of a large tank, walls at P = 0, needs this fallback). Both are
     // released at once: every fallback factors afresh.
     const int iterations = report.iterations;
-    const double accept = std::max(10.0 * params_.solver.tolerance, direct_accuracy);
     {
       auto ilu = PressureSolver::create({"bicgstab", "ilu0", fallback_tolerance, fallback_iterations});
       solution_ = guess;
       report = ilu->solve(ppe_.matrix, ppe_.rhs, solution_);
-      report.converged = solution_.allFinite() && report.residual <= accept;
+      report.converged = solution_.allFinite() && report.residual <= direct_accuracy;
     }
     if (!report.converged) {
       const int ilu_iterations = report.iterations;

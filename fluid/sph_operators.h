@@ -17,6 +17,13 @@ inline Vec2 kernel_gradient(const Vec2& rij, const Kernel& kernel) {
   return (kernel.derivative(r) / r) * rij;
 }
 
+/// Lᵢ = B⁻¹ from B = Σⱼ Vⱼ ∇ᵢWᵢⱼ ⊗ rⱼᵢ; identity when B is (nearly) singular.
+inline Mat2 invert_gradient_correction(const Mat2& b) {
+  const double det = b.determinant();
+  if (!(std::abs(det) > 1.0e-6 * b.squaredNorm())) return Mat2::Identity();
+  return b.inverse();
+}
+
 /// Bonet & Lok (1999) correction Lᵢ = [Σⱼ Vⱼ ∇ᵢWᵢⱼ ⊗ rⱼᵢ]⁻¹ of eq. (8), so that
 /// Σⱼ Vⱼ (fⱼ − fᵢ) Lᵢ∇ᵢWᵢⱼ is exact for linear f. Identity when (nearly) singular.
 template <class Use>
@@ -28,9 +35,7 @@ Mat2 kernel_gradient_correction(const Vec2& xi, std::span<const Vec2> x, std::sp
     const Vec2 rij = xi - x[static_cast<std::size_t>(j)];
     b.noalias() -= volume * kernel_gradient(rij, kernel) * rij.transpose();
   }
-  const double det = b.determinant();
-  if (!(std::abs(det) > 1.0e-6 * b.squaredNorm())) return Mat2::Identity();
-  return b.inverse();
+  return invert_gradient_correction(b);
 }
 
 /// A neighbour j with its kernel gradient ∇ᵢWᵢⱼ, kept by the caller for a second operator
@@ -55,9 +60,7 @@ Mat2 kernel_gradient_correction(const Vec2& xi, std::span<const Vec2> x, std::sp
     taken.push_back({j, g});
     b.noalias() -= volume * g * rij.transpose();
   }
-  const double det = b.determinant();
-  if (!(std::abs(det) > 1.0e-6 * b.squaredNorm())) return Mat2::Identity();
-  return b.inverse();
+  return invert_gradient_correction(b);
 }
 
 /// corrected_divergence over the neighbours and kernel gradients recorded above; the same
