@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <omp.h>
+
 namespace isphbs {
 
 int CellGrid::cell_x(double x) const {
@@ -57,36 +59,48 @@ void CellGrid::neighbours(std::span<const Vec2> positions, NeighbourList& out) c
   const std::size_t n = positions.size();
   if (n != sorted_.size()) throw std::invalid_argument("CellGrid::neighbours: not the positions the grid was built from");
   out.offset.assign(n + 1, 0);
-  // Pass 1 counts, pass 2 fills: no per-thread buffers, and the result does not
-  // depend on the thread count.
-  // `positions` must be those the grid was built from (their cell-ordered copy is read).
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    int count = 0;
-    for_each_slot_near(positions[i], i, [&](std::size_t) { ++count; });
-    out.offset[i + 1] = count;
-  }
-  for (std::size_t i = 0; i < n; ++i) out.offset[i + 1] += out.offset[i];
-  out.index.resize(static_cast<std::size_t>(out.offset[n]));
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    int* list = out.index.data() + out.offset[i];
-    int m = 0;
-    for_each_slot_near(positions[i], i, [&](std::size_t k) { list[m++] = static_cast<int>(sorted_[k]); });
-    // Insertion sort: a few tens of distinct indices, partly in order already (cells of a
-    // row come in index order when the particles were reordered by cell).
-    for (int a = 1; a < m; ++a) {
-      const int v = list[a];
-      int b = a;
-      for (; b > 0 && list[b - 1] > v; --b) list[b] = list[b - 1];
-      list[b] = v;
+  // One pass: each thread searches a contiguous range of particles into its own buffer
+  // (kept across calls), then, after the offsets are known, copies it into place. The
+  // lists do not depend on the thread count. `positions` must be those the grid was
+  // built from (their cell-ordered copy is read).
+  thread_index_.resize(static_cast<std::size_t>(omp_get_max_threads()));
+#pragma omp parallel
+  {
+    const auto threads = static_cast<std::size_t>(omp_get_num_threads());
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t i0 = n * t / threads, i1 = n * (t + 1) / threads;
+    std::vector<int>& buffer = thread_index_[t];
+    buffer.clear();
+    for (std::size_t i = i0; i < i1; ++i) {
+      const std::size_t first = buffer.size();
+      for_each_slot_near(positions[i], i, [&](std::size_t k) { buffer.push_back(static_cast<int>(sorted_[k])); });
+      // Insertion sort: a few tens of distinct indices, partly in order already (cells of
+      // a row come in index order when the particles were reordered by cell).
+      int* list = buffer.data() + first;
+      const int m = static_cast<int>(buffer.size() - first);
+      for (int a = 1; a < m; ++a) {
+        const int v = list[a];
+        int b = a;
+        for (; b > 0 && list[b - 1] > v; --b) list[b] = list[b - 1];
+        list[b] = v;
+      }
+      out.offset[i + 1] = m;
     }
+#pragma omp barrier
+#pragma omp single
+    {
+      for (std::size_t i = 0; i < n; ++i) out.offset[i + 1] += out.offset[i];
+      out.index.resize(static_cast<std::size_t>(out.offset[n]));
+    }
+    std::copy(buffer.begin(), buffer.end(), out.index.begin() + out.offset[i0]);
   }
 }
 
 std::size_t CellGrid::memory_bytes() const {
-  return cell_start_.capacity() * sizeof(int) + sorted_.capacity() * sizeof(std::size_t) +
-         sorted_position_.capacity() * sizeof(Vec2) + (cell_of_.capacity() + fill_.capacity()) * sizeof(int);
+  std::size_t bytes = cell_start_.capacity() * sizeof(int) + sorted_.capacity() * sizeof(std::size_t) +
+                      sorted_position_.capacity() * sizeof(Vec2) + (cell_of_.capacity() + fill_.capacity()) * sizeof(int);
+  for (const auto& b : thread_index_) bytes += b.capacity() * sizeof(int);
+  return bytes;
 }
 
 NeighbourList brute_force_neighbours(std::span<const Vec2> positions, double radius) {

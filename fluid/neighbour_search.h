@@ -53,6 +53,8 @@ class CellGrid {
   std::vector<std::size_t> sorted_;   ///< particle indices grouped by cell
   std::vector<Vec2> sorted_position_; ///< positions in the order of sorted_
   std::vector<int> cell_of_, fill_;   ///< work space of build(), kept across calls
+  /// Per-thread lists of neighbours() before they are copied into place (work space).
+  mutable std::vector<std::vector<int>> thread_index_;
 };
 
 template <class F>
