@@ -146,10 +146,12 @@ void assemble_ppe(const PpeInputs& in, const FluidParameters& p, double dt, PpeS
     }
   const std::size_t rows = out.particle_of.size();
 
-  // Rows are written straight into the matrix's own arrays, each at an upper bound of its
-  // merged length, and compacted in place afterwards: no separate scratch copy of the
-  // system. A row's columns are its own and, per neighbour, the neighbour or (a dummy) its
-  // wall particle, so after merging it has at most |neighbours| + 1 entries.
+  // Rows are written straight into the matrix's own arrays, sized to an upper bound of
+  // each row's merged length: no separate scratch copy of the system. A row's columns are
+  // its own and, per neighbour, the neighbour or (a dummy) its wall particle, so after
+  // merging it has at most |neighbours| + 1 entries. Each thread builds a contiguous range
+  // of rows and writes them back to back from where its range's bound starts; the ranges
+  // are then moved down into place (the first is there already).
   std::vector<int>& bound = out.bound;
   bound.assign(rows + 1, 0);
   for (std::size_t r = 0; r < rows; ++r)
@@ -163,17 +165,24 @@ void assemble_ppe(const PpeInputs& in, const FluidParameters& p, double dt, PpeS
   row_size.assign(rows, 0);
   out.rhs.resize(static_cast<Eigen::Index>(rows));
   int dry = 0, singular = 0, extrapolated = 0;
-  out.thread_terms.resize(static_cast<std::size_t>(omp_get_max_threads()));
+  const auto max_threads = static_cast<std::size_t>(omp_get_max_threads());
+  out.thread_terms.resize(max_threads);
   for (auto& t : out.thread_terms) t.clear();
+  std::vector<std::size_t> range_start(max_threads + 1, rows);  // rows of thread t: [start[t], start[t + 1])
+  std::vector<int> written(max_threads, 0);                     // entries thread t wrote from bound[start[t]]
 
   const double support2 = support * support;
 #pragma omp parallel reduction(+ : dry, singular, extrapolated)
   {
     RowBuilder row(in, out.unknown_of);
     std::vector<Cached> cached;  // per row: values of a first pass over the neighbours
-    std::vector<WallGradientTerm>& terms = out.thread_terms[static_cast<std::size_t>(omp_get_thread_num())];
-#pragma omp for schedule(static)
-    for (std::size_t r = 0; r < rows; ++r) {
+    const auto threads = static_cast<std::size_t>(omp_get_num_threads());
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    std::vector<WallGradientTerm>& terms = out.thread_terms[t];
+    const std::size_t r0 = rows * t / threads, r1 = rows * (t + 1) / threads;
+    range_start[t] = r0;
+    int cursor = bound[r0];
+    for (std::size_t r = r0; r < r1; ++r) {
       const auto i = static_cast<std::size_t>(out.particle_of[r]);
       const auto nbrs = in.neighbours.of(i);
       const Kind ki = ps.kind[i];
@@ -297,9 +306,11 @@ void assemble_ppe(const PpeInputs& in, const FluidParameters& p, double dt, PpeS
         }
       }
       double rhs = 0.0;
-      row_size[r] = row.finish(sign, static_cast<int>(r), inner + bound[r], value + bound[r], rhs, terms);
+      row_size[r] = row.finish(sign, static_cast<int>(r), inner + cursor, value + cursor, rhs, terms);
+      cursor += row_size[r];
       out.rhs[static_cast<Eigen::Index>(r)] = rhs;
     }
+    written[t] = cursor - bound[r0];
   }
   out.dry_walls = dry;
   out.singular_rows = singular;
@@ -307,17 +318,18 @@ void assemble_ppe(const PpeInputs& in, const FluidParameters& p, double dt, PpeS
   for (const auto& t : out.thread_terms) out.body_wall_terms.insert(out.body_wall_terms.end(), t.begin(), t.end());
   out.extrapolated_walls = extrapolated;
 
-  // Compact the rows in place into Eigen's compressed row storage (row r moves from
-  // bound[r] down to outer[r] ≤ bound[r]: rows are moved in order, so a row's source is
-  // never overwritten before it has moved).
+  // Into Eigen's compressed row storage: the range of thread t moves from bound[start]
+  // down to outer[start] ≤ bound[start]; ranges move in order, and a range never reaches
+  // past its own bound, so no source is overwritten before it has moved.
   int* outer = a.outerIndexPtr();
   outer[0] = 0;
-  for (std::size_t r = 0; r < rows; ++r) {
-    outer[r + 1] = outer[r] + row_size[r];
-    if (outer[r] == bound[r]) continue;
-    const auto len = static_cast<std::size_t>(row_size[r]);
-    std::memmove(inner + outer[r], inner + bound[r], len * sizeof(int));
-    std::memmove(value + outer[r], value + bound[r], len * sizeof(double));
+  for (std::size_t r = 0; r < rows; ++r) outer[r + 1] = outer[r] + row_size[r];
+  for (std::size_t t = 0; t < max_threads; ++t) {
+    const std::size_t r0 = range_start[t];
+    if (r0 >= rows || written[t] == 0 || outer[r0] == bound[r0]) continue;
+    const auto len = static_cast<std::size_t>(written[t]);
+    std::memmove(inner + outer[r0], inner + bound[r0], len * sizeof(int));
+    std::memmove(value + outer[r0], value + bound[r0], len * sizeof(double));
   }
   a.resizeNonZeros(static_cast<Eigen::Index>(outer[rows]));  // shrinks the size, not the storage
 }
