@@ -224,11 +224,14 @@ void IsphStep::compute_sfdi_moments(const ParticleSet& ps, std::span<const Vec2>
 
 void IsphStep::compute_wall_gradients(const ParticleSet& ps, std::span<const Vec2> x, double dt) {
   const std::size_t n = ps.size();
-  wall_gradient_.assign(n, Vec2::Zero());
-  wall_acceleration_used_.assign(n, Vec2::Zero());
+  wall_gradient_.resize(n);
+  wall_acceleration_used_.resize(n);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    if (!is_wall(ps.kind[i])) continue;
+    if (!is_wall(ps.kind[i])) {
+      wall_gradient_[i] = wall_acceleration_used_[i] = Vec2::Zero();
+      continue;
+    }
     wall_acceleration_used_[i] = ps.acceleration[i];
     // ū_f: Shepard average of the fluid velocity uⁿ around the wall particle.
     Vec2 u = Vec2::Zero();
@@ -255,7 +258,7 @@ void IsphStep::assemble_pressure(ParticleSet& ps, double dt, StepReport& report)
   const std::span<const Vec2> x = x_star_;
   const double volume = params_.volume();
   const bool relax = params_.density_relaxation > 0.0;
-  divergence_.assign(n, 0.0);
+  divergence_.resize(n);  // zero where not computed (solids, free surface), set below
   density_ratio_.assign(relax ? n : 0, 1.0);
   correction_.resize(n);
   auto t0 = Clock::now();
@@ -264,6 +267,7 @@ void IsphStep::assemble_pressure(ParticleSet& ps, double dt, StepReport& report)
     std::vector<NeighbourGradient> taken;  // the kernel gradients of Lᵢ, reused by ∇·u*
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
+      divergence_[i] = 0.0;
       if (!is_fluid(ps.kind[i])) continue;
       const auto nbrs = neighbours_.of(i);
       // Lᵢ at r* serves both ∇·u* here and ∇P in correct(): same positions, same stencil.
@@ -291,6 +295,7 @@ void IsphStep::assemble_pressure(ParticleSet& ps, double dt, StepReport& report)
   // Warm start from the last pressure.
   const std::size_t rows = ppe_.particle_of.size();
   solution_.resize(static_cast<Eigen::Index>(rows));
+#pragma omp parallel for schedule(static)
   for (std::size_t r = 0; r < rows; ++r)
     solution_[static_cast<Eigen::Index>(r)] = ps.pressure[static_cast<std::size_t>(ppe_.particle_of[r])];
 }
@@ -336,12 +341,14 @@ void IsphStep::write_pressure(ParticleSet& ps) {
   // atmosphere cannot pull on its particles, and the tensile instability of particle
   // methods starts there. Wall values are left alone: above the water line they are the
   // linear extrapolation that keeps the Neumann rows consistent, not a fluid pressure.
+#pragma omp parallel for schedule(static)
   for (std::size_t r = 0; r < rows; ++r) {
     const auto i = static_cast<std::size_t>(ppe_.particle_of[r]);
     const double p = solution_[static_cast<Eigen::Index>(r)];
     ps.pressure[i] = is_fluid(ps.kind[i]) ? std::max(params_.pressure_floor, p) : p;
   }
   // Eq. (17): dummies follow their wall particle.
+#pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (!is_dummy(ps.kind[i])) continue;
     const int w = ps.wall_of[i];
@@ -434,10 +441,13 @@ void IsphStep::shift(ParticleSet& ps, double dt) {
   const double volume = params_.volume(), h = params_.h();
   const double w_dx = params_.kernel.value(params_.dx);
   const double max_shift = max_shift_fraction * params_.dx;
-  grad_c_.assign(n, Vec2::Zero());
+  grad_c_.resize(n);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    if (!is_fluid(ps.kind[i])) continue;
+    if (!is_fluid(ps.kind[i])) {
+      grad_c_[i] = Vec2::Zero();
+      continue;
+    }
     // Eq. (6) (Lind et al. 2012): δr = −D ∇C, D = A h |u| Δt, with the anti-clustering
     // factor 1 + R (W/W(dx))⁴; normal part removed at the free surface.
     // Solids out of contact are left out: counting the dry wall above a water line as
