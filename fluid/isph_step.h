@@ -29,7 +29,7 @@ struct StepReport {
   double max_speed = 0.0;         ///< max |u| of fluid after the step, m/s
   double max_acceleration = 0.0;  ///< max |Δu/Δt| of fluid, m/s²
   bool finite = true;             ///< every fluid position, velocity and pressure finite
-  bool direct_fallback = false;   ///< the iterative PPE solve failed and UMFPACK took over
+  bool direct_fallback = false;   ///< the iterative PPE solve failed and the fallback (ILU(0)-BiCGSTAB to direct accuracy, else UMFPACK) took over
 };
 
 /// Bytes held by an IsphStep between steps (capacities of its arrays), for the benchmark.

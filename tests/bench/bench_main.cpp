@@ -7,7 +7,10 @@
 //     counter us_per_particle_step count particle-steps over all particles (fluid + wall
 //     + dummy). Threads: OMP_NUM_THREADS.
 //   isphbs_bench --steps N --particles P [--threads T] [--json FILE]
-//       whole-step timing mode (tests/bench/step_timing.h).
+//       whole-step timing mode (tests/bench/step_timing.h): phases, PPE iterations, peak
+//       memory per particle and its breakdown, state digest.
+//   isphbs_bench --scaling [--sizes 20000,80000,320000] [--thread-counts 1,2] [--repeat R]
+//       the timing mode for every size and thread count, each in a child process.
 //
 // Recommended: OMP_WAIT_POLICY=passive. libgomp's default spin-wait lets idle workers burn
 // the cores between parallel regions, which distorts timings when cores are shared.
