@@ -1,7 +1,9 @@
 #include "fluid/isph_step.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <type_traits>
 
 #include "fluid/sph_operators.h"
 #include "fluid/wall_traction.h"
@@ -17,6 +19,15 @@ double seconds_since(Clock::time_point t0) {
 /// The search radius exceeds the kernel support by a skin, so that one search at rⁿ
 /// serves the operators at r* and rⁿ⁺¹ (particles move at most C_cfl·h per step).
 constexpr double search_skin = 1.1;
+
+/// The fallback solves of a failed PPE solve (solve_system): BiCGSTAB + ILU(0) iterates to
+/// this relative residual (the round-off floor of the PPE is ~1e-11) within this many
+/// iterations; its solution is accepted only at a true relative residual of at most
+/// direct_accuracy (UMFPACK reaches ~2e-12 on the 80k tank), so that it agrees with the
+/// direct solution to round-off; otherwise UMFPACK solves.
+constexpr double fallback_tolerance = 1.0e-12;
+constexpr int fallback_iterations = 1000;
+constexpr double direct_accuracy = 1.0e-10;
 
 /// Lind et al. (2012) anti-clustering term of the shifting concentration gradient.
 constexpr double shifting_r = 0.2;
@@ -53,6 +64,37 @@ bool fluid_free_cone(std::size_t i, const Vec2& n, std::span<const Vec2> x, std:
       return false;
   }
   return true;
+}
+
+/// The SFDI moment (11) and the kernel-gradient correction Lᵢ (8) of a fluid particle at
+/// r*, from one evaluation of each pair's distance and kernel. For fluid both run over the
+/// active neighbours, so this is sfdi_moment and kernel_gradient_correction in one loop,
+/// with the same arithmetic in the same order (the same bits). The kernel gradients of Lᵢ
+/// are recorded in `taken` for ∇·u*.
+void fluid_moments(std::size_t i, std::span<const Vec2> x, std::span<const int> nbrs, const Kernel& kernel,
+                   double volume, std::span<const std::uint8_t> active, SfdiMoment& moment, Mat2& correction,
+                   std::vector<NeighbourGradient>& taken) {
+  taken.clear();
+  Mat2 m = Mat2::Zero(), b = Mat2::Zero();
+  const Vec2 xi = x[i];
+  for (int j : nbrs) {
+    const auto js = static_cast<std::size_t>(j);
+    if (!active[js]) continue;
+    const Vec2 rij = xi - x[js];
+    const double r2 = rij.squaredNorm();
+    const double r = std::sqrt(r2);
+    double w = 0.0, dw = 0.0;
+    kernel.value_and_derivative(r, w, dw);
+    if (!(w <= 0.0 || r2 <= 0.0)) {
+      const Vec2 d = x[js] - xi;
+      m.noalias() += (w / r2) * d * d.transpose();
+    }
+    const Vec2 g = r <= 0.0 ? Vec2(Vec2::Zero()) : Vec2((dw / r) * rij);  // kernel_gradient(rij)
+    taken.push_back({j, g});
+    b.noalias() -= volume * g * rij.transpose();
+  }
+  moment = invert_sfdi_moment(m);
+  correction = invert_gradient_correction(b);
 }
 
 }  // namespace
@@ -172,6 +214,7 @@ void IsphStep::compute_sfdi_moments(const ParticleSet& ps, std::span<const Vec2>
   for (std::size_t i = 0; i < n; ++i) {
     const Kind ki = ps.kind[i];
     if (is_dummy(ki)) { moment_[i] = SfdiMoment{}; continue; }
+    if (is_fluid(ki)) continue;  // with Lᵢ in assemble_pressure (fluid_moments)
     moment_[i] = sfdi_moment(x[i], x, neighbours_.of(i), params_.kernel, [&](int j) {
       const auto js = static_cast<std::size_t>(j);
       return active_[js] && sfdi_uses(ki, ps.kind[js]);
@@ -181,11 +224,14 @@ void IsphStep::compute_sfdi_moments(const ParticleSet& ps, std::span<const Vec2>
 
 void IsphStep::compute_wall_gradients(const ParticleSet& ps, std::span<const Vec2> x, double dt) {
   const std::size_t n = ps.size();
-  wall_gradient_.assign(n, Vec2::Zero());
-  wall_acceleration_used_.assign(n, Vec2::Zero());
+  wall_gradient_.resize(n);
+  wall_acceleration_used_.resize(n);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    if (!is_wall(ps.kind[i])) continue;
+    if (!is_wall(ps.kind[i])) {
+      wall_gradient_[i] = wall_acceleration_used_[i] = Vec2::Zero();
+      continue;
+    }
     wall_acceleration_used_[i] = ps.acceleration[i];
     // ū_f: Shepard average of the fluid velocity uⁿ around the wall particle.
     Vec2 u = Vec2::Zero();
@@ -212,24 +258,28 @@ void IsphStep::assemble_pressure(ParticleSet& ps, double dt, StepReport& report)
   const std::span<const Vec2> x = x_star_;
   const double volume = params_.volume();
   const bool relax = params_.density_relaxation > 0.0;
-  divergence_.assign(n, 0.0);
+  divergence_.resize(n);  // zero where not computed (solids, free surface), set below
   density_ratio_.assign(relax ? n : 0, 1.0);
   correction_.resize(n);
   auto t0 = Clock::now();
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!is_fluid(ps.kind[i])) continue;
-    const auto nbrs = neighbours_.of(i);
-    const auto active = [&](int j) { return active_[static_cast<std::size_t>(j)] != 0; };
-    // Lᵢ at r* serves both ∇·u* here and ∇P in correct(): same positions, same stencil.
-    const Mat2& L = correction_[i] = kernel_gradient_correction(x[i], x, nbrs, params_.kernel, volume, active);
-    if (ps.free_surface[i]) continue;
-    divergence_[i] = corrected_divergence(i, x, nbrs, params_.kernel, volume, L, active,
-                                          [&](std::size_t j) { return u_star_[j]; });
-    if (relax) {
-      double sigma = volume * params_.kernel.value(0.0);
-      for (int j : nbrs) sigma += volume * params_.kernel.value((x[i] - x[static_cast<std::size_t>(j)]).norm());
-      density_ratio_[i] = sigma / sigma0_;
+#pragma omp parallel
+  {
+    std::vector<NeighbourGradient> taken;  // the kernel gradients of Lᵢ, reused by ∇·u*
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      divergence_[i] = 0.0;
+      if (!is_fluid(ps.kind[i])) continue;
+      const auto nbrs = neighbours_.of(i);
+      // Lᵢ at r* serves both ∇·u* here and ∇P in correct(): same positions, same stencil.
+      fluid_moments(i, x, nbrs, params_.kernel, volume, active_, moment_[i], correction_[i], taken);
+      const Mat2& L = correction_[i];
+      if (ps.free_surface[i]) continue;
+      divergence_[i] = corrected_divergence(i, taken, volume, L, [&](std::size_t j) { return u_star_[j]; });
+      if (relax) {
+        double sigma = volume * params_.kernel.value(0.0);
+        for (int j : nbrs) sigma += volume * params_.kernel.value((x[i] - x[static_cast<std::size_t>(j)]).norm());
+        density_ratio_[i] = sigma / sigma0_;
+      }
     }
   }
   times_.operators += seconds_since(t0);
@@ -245,6 +295,7 @@ void IsphStep::assemble_pressure(ParticleSet& ps, double dt, StepReport& report)
   // Warm start from the last pressure.
   const std::size_t rows = ppe_.particle_of.size();
   solution_.resize(static_cast<Eigen::Index>(rows));
+#pragma omp parallel for schedule(static)
   for (std::size_t r = 0; r < rows; ++r)
     solution_[static_cast<Eigen::Index>(r)] = ps.pressure[static_cast<std::size_t>(ppe_.particle_of[r])];
 }
@@ -255,12 +306,26 @@ SolveReport IsphStep::solve_system(bool fresh, bool& direct_fallback, double tol
   SolveReport report = fresh ? solver_->solve(ppe_.matrix, ppe_.rhs, solution_)
                              : solver_->resolve(ppe_.matrix, ppe_.rhs, solution_, tolerance);
   if (!report.converged && params_.solver.method != "umfpack") {
-    // A Krylov breakdown is not a verdict on the physics: retry once with the direct
-    // solver from the same guess, and count it.
-    if (!fallback_solver_) fallback_solver_ = PressureSolver::create({"umfpack", "none", params_.solver.tolerance, 1});
-    solution_ = guess;
+    // A Krylov breakdown is not a verdict on the physics: retry from the same guess, and
+    // count it. First BiCGSTAB with ILU(0) run to the accuracy of a direct solve (its
+    // solution agrees with UMFPACK's to ~1e-13, round-off), which needs one copy of the
+    // matrix values; only if that fails UMFPACK, whose LU factors take ~3.5 kB per particle
+    // at 80k (the cold start of a large tank, walls at P = 0, needs this fallback). Both are
+    // released at once: every fallback factors afresh.
     const int iterations = report.iterations;
-    report = fallback_solver_->solve(ppe_.matrix, ppe_.rhs, solution_);
+    {
+      auto ilu = PressureSolver::create({"bicgstab", "ilu0", fallback_tolerance, fallback_iterations});
+      solution_ = guess;
+      report = ilu->solve(ppe_.matrix, ppe_.rhs, solution_);
+      report.converged = solution_.allFinite() && report.residual <= direct_accuracy;
+    }
+    if (!report.converged) {
+      const int ilu_iterations = report.iterations;
+      auto direct = PressureSolver::create({"umfpack", "none", params_.solver.tolerance, 1});
+      solution_ = guess;
+      report = direct->solve(ppe_.matrix, ppe_.rhs, solution_);
+      report.iterations += ilu_iterations;
+    }
     report.iterations += iterations;
     direct_fallback = true;
   }
@@ -276,12 +341,14 @@ void IsphStep::write_pressure(ParticleSet& ps) {
   // atmosphere cannot pull on its particles, and the tensile instability of particle
   // methods starts there. Wall values are left alone: above the water line they are the
   // linear extrapolation that keeps the Neumann rows consistent, not a fluid pressure.
+#pragma omp parallel for schedule(static)
   for (std::size_t r = 0; r < rows; ++r) {
     const auto i = static_cast<std::size_t>(ppe_.particle_of[r]);
     const double p = solution_[static_cast<Eigen::Index>(r)];
     ps.pressure[i] = is_fluid(ps.kind[i]) ? std::max(params_.pressure_floor, p) : p;
   }
   // Eq. (17): dummies follow their wall particle.
+#pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (!is_dummy(ps.kind[i])) continue;
     const int w = ps.wall_of[i];
@@ -374,10 +441,13 @@ void IsphStep::shift(ParticleSet& ps, double dt) {
   const double volume = params_.volume(), h = params_.h();
   const double w_dx = params_.kernel.value(params_.dx);
   const double max_shift = max_shift_fraction * params_.dx;
-  grad_c_.assign(n, Vec2::Zero());
+  grad_c_.resize(n);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    if (!is_fluid(ps.kind[i])) continue;
+    if (!is_fluid(ps.kind[i])) {
+      grad_c_[i] = Vec2::Zero();
+      continue;
+    }
     // Eq. (6) (Lind et al. 2012): δr = −D ∇C, D = A h |u| Δt, with the anti-clustering
     // factor 1 + R (W/W(dx))⁴; normal part removed at the free surface.
     // Solids out of contact are left out: counting the dry wall above a water line as
@@ -386,8 +456,13 @@ void IsphStep::shift(ParticleSet& ps, double dt) {
     for (int j : neighbours_.of(i)) {
       if (!active_[static_cast<std::size_t>(j)]) continue;
       const Vec2 rij = x[i] - x[static_cast<std::size_t>(j)];
-      const double w = params_.kernel.value(rij.norm()) / w_dx;
-      gc += volume * (1.0 + shifting_r * w * w * w * w) * kernel_gradient(rij, params_.kernel);
+      // W and ∇W from one distance and one kernel evaluation (= value() and kernel_gradient()).
+      const double r = rij.norm();
+      double wr = 0.0, dw = 0.0;
+      params_.kernel.value_and_derivative(r, wr, dw);
+      const double w = wr / w_dx;
+      const Vec2 grad_w = r <= 0.0 ? Vec2(Vec2::Zero()) : Vec2((dw / r) * rij);
+      gc += volume * (1.0 + shifting_r * w * w * w * w) * grad_w;
     }
     Vec2 dr = -params_.shifting * h * ps.velocity[i].norm() * dt * gc;
     if (ps.free_surface[i]) {
@@ -435,6 +510,22 @@ void IsphStep::finish_step(ParticleSet& ps, StepReport& report) {
   shift(ps, dt_);
   for (std::size_t i = 0; i < ps.size(); ++i) report.free_surface += ps.free_surface[i];
   times_.rest += seconds_since(t0);
+}
+
+StepMemory IsphStep::memory_use() const {
+  const auto bytes = [](const auto& v) { return v.capacity() * sizeof(typename std::decay_t<decltype(v)>::value_type); };
+  StepMemory m;
+  m.neighbours = grid_.memory_bytes() + bytes(neighbours_.offset) + bytes(neighbours_.index);
+  m.work_arrays = bytes(x_star_) + bytes(u_star_) + bytes(surface_normal_) + bytes(grad_c_) + bytes(wall_gradient_) +
+                  bytes(wall_acceleration_used_) + bytes(gradient_change_) + bytes(divergence_) + bytes(density_ratio_) +
+                  bytes(moment_) + bytes(correction_) + bytes(active_);
+  const SparseMatrixR& a = ppe_.matrix;
+  m.ppe_system = static_cast<std::size_t>(a.data().allocatedSize()) * (sizeof(double) + sizeof(int)) +
+                 static_cast<std::size_t>(a.outerSize() + 1) * sizeof(int) +
+                 static_cast<std::size_t>(ppe_.rhs.size() + solution_.size()) * sizeof(double) + bytes(ppe_.unknown_of) +
+                 bytes(ppe_.particle_of) + bytes(ppe_.bound) + bytes(ppe_.row_size) + bytes(ppe_.body_wall_terms);
+  for (const auto& t : ppe_.thread_terms) m.ppe_system += bytes(t);
+  return m;
 }
 
 StepReport IsphStep::advance(ParticleSet& ps, double dt) {

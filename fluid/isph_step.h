@@ -29,7 +29,15 @@ struct StepReport {
   double max_speed = 0.0;         ///< max |u| of fluid after the step, m/s
   double max_acceleration = 0.0;  ///< max |Δu/Δt| of fluid, m/s²
   bool finite = true;             ///< every fluid position, velocity and pressure finite
-  bool direct_fallback = false;   ///< the iterative PPE solve failed and UMFPACK took over
+  bool direct_fallback = false;   ///< the iterative PPE solve failed and the fallback (ILU(0)-BiCGSTAB to direct accuracy, else UMFPACK) took over
+};
+
+/// Bytes held by an IsphStep between steps (capacities of its arrays), for the benchmark.
+struct StepMemory {
+  std::size_t neighbours = 0;   ///< neighbour lists (CSR) and the cell grid
+  std::size_t work_arrays = 0;  ///< per-particle arrays of the step (r*, u*, Lᵢ, M⁻¹, …)
+  std::size_t ppe_system = 0;   ///< PPE matrix storage, right-hand side, numbering, solution, body-wall terms
+  std::size_t total() const { return neighbours + work_arrays + ppe_system; }
 };
 
 class IsphStep {
@@ -76,6 +84,8 @@ class IsphStep {
   /// preconditioner or factors from the particles, and warm-starts the solve from their
   /// pressure, so a restored ParticleSet is all a restarted step needs.
   void restore_times(const PhaseTimes& times) { times_ = times; }
+  /// What the step's own storage takes (the solver's transient vectors are not counted).
+  StepMemory memory_use() const;
   /// Number density σ₀ of a full lattice support, the reference of the relaxation source.
   double reference_density() const { return sigma0_; }
 
@@ -99,7 +109,6 @@ class IsphStep {
 
   FluidParameters params_;
   std::unique_ptr<PressureSolver> solver_;
-  std::unique_ptr<PressureSolver> fallback_solver_;
   CellGrid grid_;
   NeighbourList neighbours_;
   PhaseTimes times_;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <omp.h>
+
 namespace isphbs {
 
 int CellGrid::cell_x(double x) const {
@@ -35,7 +37,8 @@ void CellGrid::build(std::span<const Vec2> positions, double radius) {
   if (cells > 64 * (n + 1024)) throw std::runtime_error("particle cloud too sparse for the cell grid");
 
   // Counting sort: count, prefix-sum, scatter (stable, so equal cells keep index order).
-  std::vector<int> cell_of(n);
+  std::vector<int>& cell_of = cell_of_;
+  cell_of.resize(n);
   cell_start_.assign(cells + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
     cell_of[i] = cell_y(positions[i].y()) * nx_ + cell_x(positions[i].x());
@@ -43,31 +46,61 @@ void CellGrid::build(std::span<const Vec2> positions, double radius) {
   }
   for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
   sorted_.resize(n);
-  std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
-  for (std::size_t i = 0; i < n; ++i) sorted_[static_cast<std::size_t>(fill[cell_of[i]]++)] = i;
+  sorted_position_.resize(n);
+  fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto k = static_cast<std::size_t>(fill_[static_cast<std::size_t>(cell_of[i])]++);
+    sorted_[k] = i;
+    sorted_position_[k] = positions[i];
+  }
 }
 
 void CellGrid::neighbours(std::span<const Vec2> positions, NeighbourList& out) const {
   const std::size_t n = positions.size();
+  if (n != sorted_.size()) throw std::invalid_argument("CellGrid::neighbours: not the positions the grid was built from");
   out.offset.assign(n + 1, 0);
-  // Pass 1 counts, pass 2 fills: no per-thread buffers, and the result does not
-  // depend on the thread count.
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    int count = 0;
-    for_each_near(positions[i], positions, [&](std::size_t j) { count += (j != i); });
-    out.offset[i + 1] = count;
+  // One pass: each thread searches a contiguous range of particles into its own buffer
+  // (kept across calls), then, after the offsets are known, copies it into place. The
+  // lists do not depend on the thread count. `positions` must be those the grid was
+  // built from (their cell-ordered copy is read).
+  thread_index_.resize(static_cast<std::size_t>(omp_get_max_threads()));
+#pragma omp parallel
+  {
+    const auto threads = static_cast<std::size_t>(omp_get_num_threads());
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t i0 = n * t / threads, i1 = n * (t + 1) / threads;
+    std::vector<int>& buffer = thread_index_[t];
+    buffer.clear();
+    for (std::size_t i = i0; i < i1; ++i) {
+      const std::size_t first = buffer.size();
+      for_each_slot_near(positions[i], i, [&](std::size_t k) { buffer.push_back(static_cast<int>(sorted_[k])); });
+      // Insertion sort: a few tens of distinct indices, partly in order already (cells of
+      // a row come in index order when the particles were reordered by cell).
+      int* list = buffer.data() + first;
+      const int m = static_cast<int>(buffer.size() - first);
+      for (int a = 1; a < m; ++a) {
+        const int v = list[a];
+        int b = a;
+        for (; b > 0 && list[b - 1] > v; --b) list[b] = list[b - 1];
+        list[b] = v;
+      }
+      out.offset[i + 1] = m;
+    }
+#pragma omp barrier
+#pragma omp single
+    {
+      for (std::size_t i = 0; i < n; ++i) out.offset[i + 1] += out.offset[i];
+      out.index.resize(static_cast<std::size_t>(out.offset[n]));
+    }
+    std::copy(buffer.begin(), buffer.end(), out.index.begin() + out.offset[i0]);
   }
-  for (std::size_t i = 0; i < n; ++i) out.offset[i + 1] += out.offset[i];
-  out.index.resize(static_cast<std::size_t>(out.offset[n]));
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    int k = out.offset[i];
-    for_each_near(positions[i], positions, [&](std::size_t j) {
-      if (j != i) out.index[static_cast<std::size_t>(k++)] = static_cast<int>(j);
-    });
-    std::sort(out.index.begin() + out.offset[i], out.index.begin() + out.offset[i + 1]);
-  }
+}
+
+std::size_t CellGrid::memory_bytes() const {
+  std::size_t bytes = cell_start_.capacity() * sizeof(int) + sorted_.capacity() * sizeof(std::size_t) +
+                      sorted_position_.capacity() * sizeof(Vec2) + (cell_of_.capacity() + fill_.capacity()) * sizeof(int);
+  for (const auto& b : thread_index_) bytes += b.capacity() * sizeof(int);
+  return bytes;
 }
 
 NeighbourList brute_force_neighbours(std::span<const Vec2> positions, double radius) {
