@@ -228,7 +228,10 @@ FluidParameters fluid_parameters(const CaseConfig& c) {
   p.density_relaxation = c.fluid.density_relaxation;
   p.pressure_floor = c.fluid.pressure_floor;
   p.solver.method = c.fluid.solver.method;
-  p.solver.preconditioner = c.fluid.solver.preconditioner;
+  // ILU(0), the default, is not symmetric: CG takes Jacobi in its place (case-format.md).
+  p.solver.preconditioner = c.fluid.solver.method == "cg" && c.fluid.solver.preconditioner == "ilu0"
+                                ? std::string("jacobi")
+                                : c.fluid.solver.preconditioner;
   p.solver.tolerance = c.fluid.solver.tolerance;
   p.solver.max_iterations = c.fluid.solver.max_iterations;
   return p;

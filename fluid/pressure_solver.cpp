@@ -94,14 +94,23 @@ class IterativePressureSolver final : public PressureSolver {
     solver_.setMaxIterations(s.max_iterations);
     tolerance_ = s.tolerance;
   }
-  bool factor(const SparseMatrixR& a) override {
-    if (a.rows() == 0) return true;
-    solver_.compute(a);
-    return solver_.info() == Eigen::Success;
+  // The preconditioner is set up lazily, at the first solve whose guess is not already
+  // converged: a warm start that meets the tolerance (a tank at rest) costs one residual,
+  // not an ILU factorisation.
+  bool factor(const SparseMatrixR&) override {
+    pending_ = true;
+    return true;
   }
   SolveReport solve_factored(const SparseMatrixR& a, const Eigen::VectorXd& b, Eigen::VectorXd& x) override {
     SolveReport r;
     if (b.size() == 0) { r.converged = true; return r; }
+    r.residual = relative_residual(a, b, x);
+    if (x.allFinite() && r.residual <= tolerance_) { r.converged = true; return r; }
+    if (pending_) {
+      solver_.compute(a);
+      pending_ = false;
+      if (solver_.info() != Eigen::Success) return r;
+    }
     Eigen::VectorXd guess = x;
     x = solver_.solveWithGuess(b, guess);
     r.iterations = static_cast<int>(solver_.iterations());
@@ -122,6 +131,7 @@ class IterativePressureSolver final : public PressureSolver {
  private:
   Solver solver_;
   double tolerance_ = 0.0;
+  bool pending_ = false;  ///< the matrix of the last solve() is not factored yet
 };
 
 class UmfpackPressureSolver final : public PressureSolver {
@@ -187,7 +197,7 @@ std::unique_ptr<PressureSolver> PressureSolver::create(const PressureSolverSetti
   }
   if (s.method != "bicgstab")
     throw std::invalid_argument("unknown PPE solver '" + s.method + "' (bicgstab | cg | umfpack)");
-  throw std::invalid_argument("unknown preconditioner '" + s.preconditioner + "' (jacobi | ilu | none)");
+  throw std::invalid_argument("unknown preconditioner '" + s.preconditioner + "' (ilu0 | jacobi | ilu | none)");
 }
 
 }  // namespace isphbs

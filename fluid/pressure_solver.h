@@ -1,5 +1,5 @@
 #pragma once
-// Linear solvers for the PPE: BiCGSTAB (Jacobi / ILUT preconditioner), CG, or the
+// Linear solvers for the PPE: BiCGSTAB (ILU(0) / Jacobi / ILUT preconditioner), CG, or the
 // SuiteSparse UMFPACK direct solver — chosen by name, warm-started from the last pressure.
 #include <Eigen/SparseCore>
 #include <memory>

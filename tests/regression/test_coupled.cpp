@@ -57,12 +57,15 @@ struct CoupledCase {
 // Wall time of each at 2 threads: docs/validation.md (budget ~60 s per case).
 const std::vector<CoupledCase> kSuite{
     {"floating_box_rest", "--set fluid.dx=0.02 --set time.end=1.0 --set time.output_interval=0.02", 30.0},
-    // The decays run 1.5 s: one heave period and about one roll period. Before the weak
-    // wall-row fix (method.md 16c) and the ceiling cone test (14b) they blew up at 0.79 s
-    // and 0.66 s; now both run to 2 s, the roll with load spikes after 1.7 s
-    // (docs/validation.md).
+    // The heave decay runs 1.5 s, one heave period. Before the weak wall-row fix (method.md
+    // 16c) and the ceiling cone test (14b) the decays blew up at 0.79 s and 0.66 s; now both
+    // run to 2 s. The roll decay runs 1.25 s, about one roll period: from t ≈ 1.28 s on it
+    // splits into two branches under changes that should not matter (PPE preconditioner,
+    // tolerance 1e-8 or 1e-10, the order of the assembly's sums), one of which carries a
+    // one-step load spike at t = 1.34 s (fy 6.6 m g) from the hull's bottom corner — a known
+    // defect (docs/validation.md, roll decay), which a reference must not freeze in.
     {"heave_decay", "--set fluid.dx=0.02 --set time.end=1.5", 30.0},
-    {"roll_decay", "--set fluid.dx=0.02 --set time.end=1.5", 30.0},
+    {"roll_decay", "--set fluid.dx=0.02 --set time.end=1.25", 30.0},
     {"forced_heave", "--set fluid.dx=0.02 --set time.end=0.8", 30.0},
     // The light box is carried by the coupling until the free surface beside its hull
     // breaks up, at t ≈ 1.06 s at this dx (1.0–1.15 s at dx = 0.01; docs/validation.md,
