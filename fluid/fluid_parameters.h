@@ -9,7 +9,7 @@ namespace isphbs {
 
 struct PressureSolverSettings {
   std::string method = "bicgstab";       ///< bicgstab | cg | umfpack
-  std::string preconditioner = "ilu0";  ///< ilu0 | jacobi | ilu | none (docs/validation.md, PPE solvers)
+  std::string preconditioner = "ilu0";  ///< ilu0 | jacobi | ilu | none | boomeramg (docs/validation.md, PPE solvers)
   double tolerance = 1.0e-8;             ///< relative residual ‖b − Ax‖/‖b‖
   int max_iterations = 1000;
 };

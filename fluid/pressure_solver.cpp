@@ -1,5 +1,9 @@
 #include "fluid/pressure_solver.h"
 
+#ifdef ISPHBS_HAVE_HYPRE
+#include "fluid/hypre_pressure_solver.h"
+#endif
+
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/UmfPackSupport>
 #include <stdexcept>
@@ -168,6 +172,28 @@ class UmfpackPressureSolver final : public PressureSolver {
 
 }  // namespace
 
+std::string PressureSolver::unavailable(const PressureSolverSettings& s) {
+  if (s.method == "umfpack") return {};
+  if (s.method == "bicgstab") {
+    for (const char* p : {"ilu0", "jacobi", "ilu", "none"})
+      if (s.preconditioner == p) return {};
+    if (s.preconditioner == "boomeramg") {
+#ifdef ISPHBS_HAVE_HYPRE
+      return {};
+#else
+      return "preconditioner 'boomeramg' needs hypre, and isphbs was built without hypre (libhypre-dev): "
+             "apt-get install -y libhypre-dev, reconfigure with -DISPHBS_WITH_HYPRE=ON and rebuild";
+#endif
+    }
+    return "unknown preconditioner '" + s.preconditioner + "' (ilu0 | jacobi | ilu | none | boomeramg)";
+  }
+  if (s.method == "cg") {
+    if (s.preconditioner == "jacobi" || s.preconditioner == "none") return {};
+    return "preconditioner '" + s.preconditioner + "' is not available with cg (jacobi | none)";
+  }
+  return "unknown PPE solver '" + s.method + "' (bicgstab | cg | umfpack)";
+}
+
 std::unique_ptr<PressureSolver> PressureSolver::create(const PressureSolverSettings& s) {
   using Eigen::BiCGSTAB;
   using Eigen::ConjugateGradient;
@@ -175,6 +201,7 @@ std::unique_ptr<PressureSolver> PressureSolver::create(const PressureSolverSetti
   using Ilut = Eigen::IncompleteLUT<double, int>;
   using None = Eigen::IdentityPreconditioner;
   constexpr int both = Eigen::Lower | Eigen::Upper;
+  if (const std::string why = unavailable(s); !why.empty()) throw std::invalid_argument(why);
   if (s.method == "umfpack") return std::make_unique<UmfpackPressureSolver>(s);
   if (s.method == "bicgstab") {
     if (s.preconditioner == "jacobi")
@@ -185,19 +212,16 @@ std::unique_ptr<PressureSolver> PressureSolver::create(const PressureSolverSetti
       return std::make_unique<IterativePressureSolver<BiCGSTAB<SparseMatrixR, None>>>(s);
     if (s.preconditioner == "ilu0")
       return std::make_unique<IterativePressureSolver<BiCGSTAB<SparseMatrixR, IncompleteLU0>>>(s);
+#ifdef ISPHBS_HAVE_HYPRE
+    if (s.preconditioner == "boomeramg") return make_boomeramg_solver(s);
+#endif
   }
-  if (s.method == "cg") {
-    // CG is only valid where the PPE matrix is symmetric; both triangles are used so that a
-    // non-symmetric matrix fails to converge visibly instead of being silently symmetrised.
-    if (s.preconditioner == "jacobi")
-      return std::make_unique<IterativePressureSolver<ConjugateGradient<SparseMatrixR, both, Jacobi>>>(s);
-    if (s.preconditioner == "none")
-      return std::make_unique<IterativePressureSolver<ConjugateGradient<SparseMatrixR, both, None>>>(s);
-    throw std::invalid_argument("preconditioner '" + s.preconditioner + "' is not available with cg (jacobi | none)");
-  }
-  if (s.method != "bicgstab")
-    throw std::invalid_argument("unknown PPE solver '" + s.method + "' (bicgstab | cg | umfpack)");
-  throw std::invalid_argument("unknown preconditioner '" + s.preconditioner + "' (ilu0 | jacobi | ilu | none)");
+  // What unavailable() lets through to here is cg.
+  // CG is only valid where the PPE matrix is symmetric; both triangles are used so that a
+  // non-symmetric matrix fails to converge visibly instead of being silently symmetrised.
+  if (s.preconditioner == "jacobi")
+    return std::make_unique<IterativePressureSolver<ConjugateGradient<SparseMatrixR, both, Jacobi>>>(s);
+  return std::make_unique<IterativePressureSolver<ConjugateGradient<SparseMatrixR, both, None>>>(s);
 }
 
 }  // namespace isphbs

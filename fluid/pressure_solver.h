@@ -1,8 +1,10 @@
 #pragma once
-// Linear solvers for the PPE: BiCGSTAB (ILU(0) / Jacobi / ILUT preconditioner), CG, or the
-// SuiteSparse UMFPACK direct solver — chosen by name, warm-started from the last pressure.
+// Linear solvers for the PPE: BiCGSTAB (ILU(0) / Jacobi / ILUT preconditioner, or hypre's
+// BoomerAMG when built with it), CG, or the SuiteSparse UMFPACK direct solver — chosen by
+// name, warm-started from the last pressure.
 #include <Eigen/SparseCore>
 #include <memory>
+#include <string>
 
 #include "fluid/fluid_parameters.h"
 
@@ -34,8 +36,11 @@ class PressureSolver {
     set_tolerance(own);
     return r;
   }
-  /// Throws std::invalid_argument for an unknown method or preconditioner.
+  /// Throws std::invalid_argument for an unknown method or preconditioner, or one this
+  /// build lacks (boomeramg without hypre): the message of unavailable().
   static std::unique_ptr<PressureSolver> create(const PressureSolverSettings& settings);
+  /// Why create() would refuse these settings; empty when it would not.
+  static std::string unavailable(const PressureSolverSettings& settings);
 
  private:
   /// Preconditioner set-up or factorisation; false when it fails.
