@@ -7,6 +7,7 @@
 #include "coupling/case_scalar.h"
 #include "coupling/nearest_name.h"
 #include "coupling/outline_checks.h"
+#include "fluid/pressure_solver.h"
 #include "fluid/wave_theory.h"
 
 namespace isphbs {
@@ -66,6 +67,13 @@ void check_time(const TimeConfig& time, const CaseDocument& document) {
 }
 
 void check_fluid(const FluidConfig& fluid, const CaseDocument& document) {
+  // boomeramg exists only in a build with hypre, and only with bicgstab: said here, at the
+  // key, rather than when the run sets up its solver.
+  if (fluid.solver.preconditioner == "boomeramg") {
+    const std::string why = PressureSolver::unavailable(
+        {fluid.solver.method, fluid.solver.preconditioner, fluid.solver.tolerance, fluid.solver.max_iterations});
+    if (!why.empty()) throw document.error_at("fluid.solver.preconditioner", why);
+  }
   for (const FluidBlock& block : fluid.blocks) {
     if (block.shape == FluidBlock::Shape::polygon) {
       require_polygon(block.polygon, join_path(block.key_path, "polygon"), document);

@@ -19,7 +19,7 @@ struct TimeConfig {
 
 struct SolverConfig {
   std::string method = "bicgstab";       ///< bicgstab | cg | umfpack
-  std::string preconditioner = "ilu0";  ///< ilu0 | jacobi | ilu | none
+  std::string preconditioner = "ilu0";  ///< ilu0 | jacobi | ilu | none | boomeramg
   double tolerance = 1.0e-8;             ///< relative residual
   int max_iterations = 1000;
 };

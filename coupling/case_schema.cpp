@@ -38,7 +38,7 @@ MapSpec solver_keys() {
       field("method", &S::method, "", "linear solver of the pressure Poisson equation")
           .choices({"bicgstab", "cg", "umfpack"}),
       field("preconditioner", &S::preconditioner, "", "preconditioner of the iterative solvers")
-          .choices({"ilu0", "jacobi", "ilu", "none"}),
+          .choices({"ilu0", "jacobi", "ilu", "none", "boomeramg"}),
       field("tolerance", &S::tolerance, "-", "relative residual at which the solve stops")
           .range(positive),
       field("max_iterations", &S::max_iterations, "-",

@@ -10,6 +10,21 @@ namespace {
 
 using namespace case_test;
 
+// ---- PPE solver ----
+
+TEST(CaseSolver, BoomeramgIsRefusedWhereThisBuildCannotProvideIt) {
+  // hypre's BoomerAMG is optional (ISPHBS_WITH_HYPRE): a build without it names the missing
+  // library at the key instead of failing when the run sets up its solver.
+  const std::string amg = kMinimal + "  solver: {preconditioner: boomeramg}\n";
+#ifdef ISPHBS_HAVE_HYPRE
+  EXPECT_NO_THROW(load_case_from_string(amg, "case.yaml", {}));
+#else
+  EXPECT_TRUE(refused(amg, "fluid.solver.preconditioner", 7, "isphbs was built without hypre (libhypre-dev)"));
+#endif
+  EXPECT_TRUE(refused(kMinimal + "  solver: {method: cg, preconditioner: boomeramg}\n", "fluid.solver.preconditioner",
+                      7, "not available with cg"));
+}
+
 // ---- geometry ----
 
 TEST(CaseGeometry, InvertedBoxIsRefused) {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <functional>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -177,6 +178,15 @@ double exact_row_residual(const Assembly& a, const std::function<double(std::siz
   return worst;
 }
 
+/// The BiCGSTAB variants, with hypre's BoomerAMG when the build has it.
+std::vector<std::pair<std::string, std::string>> iterative_solvers() {
+  return {{"bicgstab", "jacobi"}, {"bicgstab", "ilu"}, {"bicgstab", "ilu0"},
+#ifdef ISPHBS_HAVE_HYPRE
+          {"bicgstab", "boomeramg"},
+#endif
+  };
+}
+
 struct HydrostaticCase {
   std::string name;
   std::vector<Vec2> wall;
@@ -196,8 +206,8 @@ TEST(Ppe, HydrostaticPressureIsReproducedToSolverToleranceOnEveryGeometryAndSolv
       {"stepped floor off-lattice, jittered",
        {{0.0, D + extra}, {0.0, 0.0}, {0.213, 0.0}, {0.213, 0.071}, {L, 0.071}, {L, D + extra}}, 0.2, 0.25},
   };
-  const std::vector<std::pair<std::string, std::string>> solvers = {
-      {"bicgstab", "jacobi"}, {"bicgstab", "ilu"}, {"bicgstab", "ilu0"}, {"umfpack", "none"}};
+  std::vector<std::pair<std::string, std::string>> solvers = iterative_solvers();
+  solvers.emplace_back("umfpack", "none");
   for (const HydrostaticCase& c : cases) {
     SCOPED_TRACE(c.name);
     const Tank t = make_tank(L, D, dx, c.wall, c.theta, c.jitter);
@@ -388,14 +398,13 @@ TEST(Ppe, ManufacturedPressureWithSourceConvergesToTheExactSolution) {
 }
 
 TEST(Ppe, IterativeSolversAgreeWithUmfpackOnTheManufacturedProblem) {
-  // Same system, four solvers at relative tolerance 1e-12: the solutions differ by at most
+  // Same system, four or five solvers at relative tolerance 1e-12: the solutions differ by at most
   // κ·1e-12 (observed max 1.1e-13 ρgD); bound 1e-10 ρgD, far below the discretisation
   // error (≈ 2e-3 ρgD) so a solver returning a wrong but plausible field would be caught.
   const Manufactured m{0.8, 0.4, 0.2, 0.2};
   const double dx = m.D / 32;
   const auto ref = run_manufactured(m, dx, false, "umfpack", "none");
-  for (const auto& [method, pre] :
-       std::vector<std::pair<std::string, std::string>>{{"bicgstab", "jacobi"}, {"bicgstab", "ilu"}, {"bicgstab", "ilu0"}}) {
+  for (const auto& [method, pre] : iterative_solvers()) {
     const auto r = run_manufactured(m, dx, false, method, pre);
     double worst = 0.0;
     for (std::size_t i = 0; i < r.p.size(); ++i) worst = std::max(worst, std::abs(r.p[i] - ref.p[i]));
@@ -403,6 +412,53 @@ TEST(Ppe, IterativeSolversAgreeWithUmfpackOnTheManufacturedProblem) {
   }
 }
 
+TEST(Ppe, IterativeSolversReuseTheirSetUpAndSkipAConvergedWarmStart) {
+  // The implicit coupling solves one matrix for several right-hand sides (resolve), and a
+  // tank at rest starts from a guess that already meets the tolerance.
+  const Manufactured m{0.8, 0.4, 0.2, 0.2};
+  Tank t = make_tank(m.L, m.D, m.D / 16, box_walls(m.L, m.D, 3 * m.D / 16));
+  for (std::size_t i = 0; i < t.ps.size(); ++i)
+    if (is_wall(t.ps.kind[i])) t.ps.acceleration[i] = t.params.gravity - t.rot * m.grad_p(t.local(i)) / kRho;
+  Assembly a;
+  assemble(t, [&](const Vec2& x) { return m.laplacian(x); }, a);
+  const Eigen::VectorXd& b = a.system.rhs;
+  for (const auto& [method, pre] : iterative_solvers()) {
+    SCOPED_TRACE(method + "/" + pre);
+    auto solver = PressureSolver::create({method, pre, 1e-10, 2000});
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(b.size());
+    const SolveReport first = solver->solve(a.system.matrix, b, x);
+    EXPECT_TRUE(first.converged) << first.residual;
+    EXPECT_GT(first.iterations, 0);
+    // Converged guess: no iteration.
+    const SolveReport again = solver->solve(a.system.matrix, b, x);
+    EXPECT_TRUE(again.converged);
+    EXPECT_EQ(again.iterations, 0);
+    // A second right-hand side on the same set-up, from a zero guess, at a looser tolerance.
+    const Eigen::VectorXd b2 = 0.5 * b + Eigen::VectorXd::Constant(b.size(), 1.0);
+    Eigen::VectorXd y = Eigen::VectorXd::Zero(b.size());
+    const SolveReport second = solver->resolve(a.system.matrix, b2, y, 1e-6);
+    EXPECT_TRUE(second.converged) << second.residual;
+    EXPECT_LE(second.residual, 1e-5);
+    EXPECT_LT((b2 - a.system.matrix * y).norm(), 1e-5 * b2.norm());
+    // And back at the solver's own tolerance.
+    const SolveReport third = solver->resolve(a.system.matrix, b2, y);
+    EXPECT_TRUE(third.converged) << third.residual;
+    EXPECT_LE(third.residual, 1e-9);
+  }
+}
+
+TEST(Ppe, UnavailableSolversAreNamedAndRefused) {
+  EXPECT_EQ(PressureSolver::unavailable({"bicgstab", "ilu0", 1e-8, 10}), "");
+  EXPECT_NE(PressureSolver::unavailable({"cg", "ilu0", 1e-8, 10}), "");
+  EXPECT_THROW(PressureSolver::create({"bicgstab", "amg", 1e-8, 10}), std::invalid_argument);
+  EXPECT_THROW(PressureSolver::create({"cg", "boomeramg", 1e-8, 10}), std::invalid_argument);
+#ifdef ISPHBS_HAVE_HYPRE
+  EXPECT_EQ(PressureSolver::unavailable({"bicgstab", "boomeramg", 1e-8, 10}), "");
+#else
+  EXPECT_NE(PressureSolver::unavailable({"bicgstab", "boomeramg", 1e-8, 10}).find("built without hypre"), std::string::npos);
+  EXPECT_THROW(PressureSolver::create({"bicgstab", "boomeramg", 1e-8, 10}), std::invalid_argument);
+#endif
+}
 
 TEST(Ppe, SprayAtAConvexCornerGetsBoundedWallPressures) {
   // The first failure of the dam break (docs/validation.md): five free-surface particles of
