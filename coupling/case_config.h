@@ -53,6 +53,7 @@ struct FluidConfig {
   double shifting = 2.0;
   double density_relaxation = 0.0;
   double pressure_floor = 0.0;          ///< tension cut-off, Pa
+  double wall_row_quality = 0.2;        ///< q below which a wall row is extrapolated (method.md 16b–16c)
   SolverConfig solver;
   std::vector<FluidBlock> blocks;
 };

@@ -107,6 +107,9 @@ MapSpec fluid_keys() {
       field("pressure_floor", &F::pressure_floor, "Pa",
             "tension cut-off: PPE pressures below it are raised to it")
           .range(at_most(0.0)),
+      field("wall_row_quality", &F::wall_row_quality, "-",
+            "SFDI wall rows of lower quality sum(c)/sum|c| are replaced by the extrapolation (method 16b-16c)")
+          .range(between(0.0, 1.0)),
       section("solver", &F::solver, solver_keys(), "pressure Poisson solver"),
       section("blocks", &F::blocks, fluid_block_keys(),
               "regions filled with fluid at rest, hydrostatic pressure")

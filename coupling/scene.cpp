@@ -227,6 +227,7 @@ FluidParameters fluid_parameters(const CaseConfig& c) {
   p.shifting = c.fluid.shifting;
   p.density_relaxation = c.fluid.density_relaxation;
   p.pressure_floor = c.fluid.pressure_floor;
+  p.wall_row_quality = c.fluid.wall_row_quality;
   p.solver.method = c.fluid.solver.method;
   // ILU(0), the default, is not symmetric: CG takes Jacobi in its place (case-format.md).
   p.solver.preconditioner = c.fluid.solver.method == "cg" && c.fluid.solver.preconditioner == "ilu0"

@@ -29,6 +29,12 @@ struct FluidParameters {
   double shifting = 2.0;                ///< A of eq. (6); 0 disables shifting
   double density_relaxation = 0.0;      ///< α of the mixed PPE source, eq. (3)
   double pressure_floor = 0.0;          ///< tension cut-off, Pa (method.md §1)
+  /// Smallest quality q = Σₖcₖ/Σₖ|cₖ| of an SFDI wall row kept as a Neumann row (eq. 16b);
+  /// below it the row amplifies its neighbours by up to 1/q and is replaced by the
+  /// extrapolation (16c). On the still-water cases the lowest q is 0.26 (convex step
+  /// corners) and 0.34 (the wall particle at the water line); a spray particle or the tip
+  /// of a tongue on a wall gives q ≤ 0 (measured, docs/validation.md). `fluid.wall_row_quality`.
+  double wall_row_quality = 0.2;
   PressureSolverSettings solver;
 
   double volume() const { return dx * dx; }

@@ -75,13 +75,6 @@ inline bool sfdi_uses(Kind ki, Kind kj) { return is_fluid(ki) || !is_dummy(kj); 
 /// first wall particle above a still water line is √(0.5² + 1.5²) = 1.58 dx away.
 inline constexpr double contact_distance_fraction = 1.5;
 
-/// Smallest quality q = Σₖcₖ/Σₖ|cₖ| of an SFDI wall row (eq. 16b) kept as a Neumann row;
-/// below it the row amplifies its neighbours by up to 1/q and is replaced by the
-/// extrapolation (16c). On the still-water cases the lowest q is 0.26 (convex step
-/// corners) and 0.34 (the wall particle at the water line); a spray particle or the tip
-/// of a tongue on a wall gives q ≤ 0 (measured, docs/validation.md).
-inline constexpr double min_wall_row_quality = 0.2;
-
 /// Pressure of dummy particle d relative to its wall particle w, eq. (17): the wall's
 /// imposed gradient carried linearly behind it, so dummies agree with the Neumann row.
 inline double dummy_pressure_offset(const Vec2& wall_gradient, const Vec2& xd, const Vec2& xw) {

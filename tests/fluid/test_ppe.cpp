@@ -208,14 +208,22 @@ TEST(Ppe, HydrostaticPressureIsReproducedToSolverToleranceOnEveryGeometryAndSolv
   };
   std::vector<std::pair<std::string, std::string>> solvers = iterative_solvers();
   solvers.emplace_back("umfpack", "none");
-  for (const HydrostaticCase& c : cases) {
-    SCOPED_TRACE(c.name);
-    const Tank t = make_tank(L, D, dx, c.wall, c.theta, c.jitter);
+  // Each geometry twice: with the default wall-row quality, and with fluid.wall_row_quality
+  // = 1, which replaces every wall row with a negative coefficient (the water-line wall at
+  // least, q = 0.34) by the extrapolation (16c) — exact for hydrostatics too.
+  for (const HydrostaticCase& c : cases)
+   for (const double quality : {FluidParameters{}.wall_row_quality, 1.0}) {
+    SCOPED_TRACE(c.name + ", wall_row_quality " + std::to_string(quality));
+    Tank t = make_tank(L, D, dx, c.wall, c.theta, c.jitter);
+    t.params.wall_row_quality = quality;
     Assembly a;
     assemble(t, [](const Vec2&) { return 0.0; }, a);
     // Every wet row has a regular SFDI stencil, and the walls above the water are dry.
     EXPECT_EQ(a.system.singular_rows, 0);
     EXPECT_GT(a.system.dry_walls, 0);
+    if (quality == 1.0) {
+      EXPECT_GT(a.system.extrapolated_walls, 0);
+    }
     // P = ρ g (D − y) in the tank frame, ρ g·(x − x_s) in the rotated one.
     const auto p_exact = [&](std::size_t i) { return kRho * kG * (D - t.local(i).y()); };
     // Each row holds exactly for linear P: SFDI and the corrected Laplacian are exact for

@@ -67,10 +67,11 @@ const std::vector<CoupledCase> kSuite{
     {"heave_decay", "--set fluid.dx=0.02 --set time.end=1.5", 30.0},
     {"roll_decay", "--set fluid.dx=0.02 --set time.end=1.25", 30.0},
     {"forced_heave", "--set fluid.dx=0.02 --set time.end=0.8", 30.0},
-    // The light box is carried by the coupling until the free surface beside its hull
-    // breaks up, at t ≈ 1.06 s at this dx (1.0–1.15 s at dx = 0.01; docs/validation.md,
-    // known gap): the suite covers its first 0.6 s — the thrown-up start that explicit
-    // coupling does not survive, and the first overshoot of its draft.
+    // The light box (its case file: numerical viscosity 1e-4 m²/s, wall rows of quality
+    // < 0.6 extrapolated) runs to 3 s at this dx and at 0.01 but does not settle in its
+    // closed tank, and from t ≈ 1.9 s on its roll and sway at this dx are large
+    // (docs/validation.md, known gap): the suite covers its first 0.6 s — the thrown-up
+    // start that explicit coupling does not survive, and the first overshoot of its draft.
     {"light_box", "--set fluid.dx=0.02 --set time.end=0.6 --set time.output_interval=0.01", 9.0},
 };
 
