@@ -36,12 +36,6 @@ void ensure_mpi() {
   (void)ready;
 }
 
-double relative_residual(const SparseMatrixR& a, const Eigen::VectorXd& b, const Eigen::VectorXd& x) {
-  const double nb = b.norm();
-  const double nr = (b - a * x).norm();
-  return nb > 0.0 ? nr / nb : nr;
-}
-
 /// Copies of an index array in hypre's global-index type (a no-op view when it is int).
 template <class T>
 const HYPRE_BigInt* as_big(const T* p, std::size_t n, std::vector<HYPRE_BigInt>& store) {
@@ -57,58 +51,39 @@ const HYPRE_BigInt* as_big(const T* p, std::size_t n, std::vector<HYPRE_BigInt>&
 /// BiCGSTAB (the PPE matrix is not symmetric) right-preconditioned by one BoomerAMG
 /// V-cycle. The hierarchy is built per matrix, lazily, as in IterativePressureSolver: a warm
 /// start that already meets the tolerance costs one residual; resolve() reuses it.
-class BoomerAmgPressureSolver final : public PressureSolver {
+class BoomerAmgPressureSolver final : public WarmStartedIterativeSolver {
  public:
   explicit BoomerAmgPressureSolver(const PressureSolverSettings& s)
-      : tolerance_(s.tolerance), max_iterations_(s.max_iterations) {
+      : WarmStartedIterativeSolver(s.tolerance), max_iterations_(s.max_iterations) {
     ensure_mpi();
   }
   ~BoomerAmgPressureSolver() override { release(); }
   BoomerAmgPressureSolver(const BoomerAmgPressureSolver&) = delete;
   BoomerAmgPressureSolver& operator=(const BoomerAmgPressureSolver&) = delete;
 
-  bool factor(const SparseMatrixR&) override {
-    pending_ = true;
-    return true;
+ private:
+  bool set_up(const SparseMatrixR& a) override {
+    build(a);
+    return krylov_ != nullptr;  // a failed set-up: not converged, the caller falls back
   }
 
-  SolveReport solve_factored(const SparseMatrixR& a, const Eigen::VectorXd& b, Eigen::VectorXd& x) override {
-    SolveReport r;
-    if (b.size() == 0) { r.converged = true; return r; }
-    r.residual = relative_residual(a, b, x);
-    if (x.allFinite() && r.residual <= tolerance_) { r.converged = true; return r; }
+  int iterate(const SparseMatrixR&, const Eigen::VectorXd& b, Eigen::VectorXd& x) override {
     if (!x.allFinite()) x.setZero();  // hypre refuses a non-finite guess
-    if (pending_) {
-      pending_ = false;
-      set_up(a);
-    }
-    if (!krylov_) return r;  // the set-up failed: not converged, the caller falls back
     const auto n = static_cast<HYPRE_Int>(b.size());
     HYPRE_IJVectorSetValues(b_ij_, n, rows_.data(), b.data());
     HYPRE_IJVectorSetValues(x_ij_, n, rows_.data(), x.data());
-    HYPRE_BiCGSTABSetTol(krylov_, tolerance_);
+    HYPRE_BiCGSTABSetTol(krylov_, tolerance());
     HYPRE_ParCSRBiCGSTABSolve(krylov_, a_par_, b_par_, x_par_);
-    HYPRE_ClearAllErrors();  // non-convergence is an error code; judged below on the residual
+    HYPRE_ClearAllErrors();  // non-convergence is an error code; judged on the true residual
     HYPRE_Int iterations = 0;
     HYPRE_BiCGSTABGetNumIterations(krylov_, &iterations);
     HYPRE_IJVectorGetValues(x_ij_, n, rows_.data(), x.data());
-    r.iterations = iterations;
-    r.residual = relative_residual(a, b, x);
-    // As IterativePressureSolver: judged on the true residual, with slack for round-off.
-    r.converged = x.allFinite() && r.residual <= 10.0 * tolerance_;
-    return r;
+    return iterations;
   }
 
-  double set_tolerance(double tolerance) override {
-    const double previous = tolerance_;
-    tolerance_ = tolerance;
-    return previous;
-  }
-
- private:
   /// The ParCSR copy of A, the vectors, BoomerAMG's hierarchy and BiCGSTAB's work space —
   /// all per matrix (its size and pattern change every step).
-  void set_up(const SparseMatrixR& a) {
+  void build(const SparseMatrixR& a) {
     release();
     if (!a.isCompressed() || a.rows() != a.cols()) return;
     const auto n = static_cast<HYPRE_Int>(a.rows());
@@ -157,7 +132,7 @@ class BoomerAmgPressureSolver final : public PressureSolver {
 
     HYPRE_ParCSRBiCGSTABCreate(MPI_COMM_SELF, &krylov_);
     HYPRE_BiCGSTABSetMaxIter(krylov_, max_iterations_);
-    HYPRE_BiCGSTABSetTol(krylov_, tolerance_);
+    HYPRE_BiCGSTABSetTol(krylov_, tolerance());
     HYPRE_BiCGSTABSetAbsoluteTol(krylov_, 0.0);
     HYPRE_BiCGSTABSetPrintLevel(krylov_, 0);
     HYPRE_BiCGSTABSetLogging(krylov_, 0);
@@ -180,9 +155,7 @@ class BoomerAmgPressureSolver final : public PressureSolver {
     b_par_ = x_par_ = nullptr;
   }
 
-  double tolerance_;
   int max_iterations_;
-  bool pending_ = false;  ///< the matrix of the last solve() has no hierarchy yet
   std::vector<HYPRE_BigInt> rows_;
   HYPRE_IJMatrix a_ij_ = nullptr;
   HYPRE_ParCSRMatrix a_par_ = nullptr;

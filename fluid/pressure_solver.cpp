@@ -10,13 +10,30 @@
 #include <vector>
 
 namespace isphbs {
-namespace {
 
 double relative_residual(const SparseMatrixR& a, const Eigen::VectorXd& b, const Eigen::VectorXd& x) {
   const double nb = b.norm();
   const double nr = (b - a * x).norm();
   return nb > 0.0 ? nr / nb : nr;
 }
+
+SolveReport WarmStartedIterativeSolver::solve_factored(const SparseMatrixR& a, const Eigen::VectorXd& b,
+                                                       Eigen::VectorXd& x) {
+  SolveReport r;
+  if (b.size() == 0) { r.converged = true; return r; }
+  r.residual = relative_residual(a, b, x);
+  if (x.allFinite() && r.residual <= tolerance_) { r.converged = true; return r; }
+  if (pending_) {
+    pending_ = false;
+    if (!set_up(a)) return r;
+  }
+  r.iterations = iterate(a, b, x);
+  r.residual = relative_residual(a, b, x);
+  r.converged = x.allFinite() && r.residual <= 10.0 * tolerance_;
+  return r;
+}
+
+namespace {
 
 /// ILU(0): incomplete LU factors on the pattern of A itself (no fill), for Eigen's
 /// iterative solvers. It needs only one more copy of A's values (the pattern is A's own,
@@ -91,51 +108,25 @@ class IncompleteLU0 {
 
 /// An Eigen iterative solver (BiCGSTAB or CG with a preconditioner).
 template <class Solver>
-class IterativePressureSolver final : public PressureSolver {
+class IterativePressureSolver final : public WarmStartedIterativeSolver {
  public:
-  explicit IterativePressureSolver(const PressureSolverSettings& s) {
-    solver_.setTolerance(s.tolerance);
+  explicit IterativePressureSolver(const PressureSolverSettings& s) : WarmStartedIterativeSolver(s.tolerance) {
     solver_.setMaxIterations(s.max_iterations);
-    tolerance_ = s.tolerance;
-  }
-  // The preconditioner is set up lazily, at the first solve whose guess is not already
-  // converged: a warm start that meets the tolerance (a tank at rest) costs one residual,
-  // not an ILU factorisation.
-  bool factor(const SparseMatrixR&) override {
-    pending_ = true;
-    return true;
-  }
-  SolveReport solve_factored(const SparseMatrixR& a, const Eigen::VectorXd& b, Eigen::VectorXd& x) override {
-    SolveReport r;
-    if (b.size() == 0) { r.converged = true; return r; }
-    r.residual = relative_residual(a, b, x);
-    if (x.allFinite() && r.residual <= tolerance_) { r.converged = true; return r; }
-    if (pending_) {
-      solver_.compute(a);
-      pending_ = false;
-      if (solver_.info() != Eigen::Success) return r;
-    }
-    Eigen::VectorXd guess = x;
-    x = solver_.solveWithGuess(b, guess);
-    r.iterations = static_cast<int>(solver_.iterations());
-    r.residual = relative_residual(a, b, x);
-    // Eigen's own check uses the preconditioned residual; judge on the true one, with a
-    // little slack for the round-off of forming it.
-    r.converged = x.allFinite() && r.residual <= 10.0 * tolerance_;
-    return r;
-  }
-
-  double set_tolerance(double tolerance) override {
-    const double previous = tolerance_;
-    tolerance_ = tolerance;
-    solver_.setTolerance(tolerance);
-    return previous;
   }
 
  private:
+  bool set_up(const SparseMatrixR& a) override {
+    solver_.compute(a);
+    return solver_.info() == Eigen::Success;
+  }
+  int iterate(const SparseMatrixR&, const Eigen::VectorXd& b, Eigen::VectorXd& x) override {
+    solver_.setTolerance(tolerance());
+    const Eigen::VectorXd guess = x;
+    x = solver_.solveWithGuess(b, guess);
+    return static_cast<int>(solver_.iterations());
+  }
+
   Solver solver_;
-  double tolerance_ = 0.0;
-  bool pending_ = false;  ///< the matrix of the last solve() is not factored yet
 };
 
 class UmfpackPressureSolver final : public PressureSolver {

@@ -50,4 +50,40 @@ class PressureSolver {
   virtual double set_tolerance(double tolerance) = 0;
 };
 
+/// ‖b − Ax‖/‖b‖ (‖b − Ax‖ when b = 0).
+double relative_residual(const SparseMatrixR& a, const Eigen::VectorXd& b, const Eigen::VectorXd& x);
+
+/// An iterative solver whose set-up (preconditioner, AMG hierarchy) is made lazily, at the
+/// first solve whose warm start is not already converged — a tank at rest costs one
+/// residual, not a factorisation — and reused by resolve(). A solve is judged on the true
+/// relative residual, with 10× slack for the round-off of forming it (the solvers' own
+/// checks use recurrences or the preconditioned residual).
+class WarmStartedIterativeSolver : public PressureSolver {
+ public:
+  explicit WarmStartedIterativeSolver(double tolerance) : tolerance_(tolerance) {}
+
+ protected:
+  double tolerance() const { return tolerance_; }
+
+ private:
+  /// Builds the set-up for A; false when it fails (the solve then reports not converged).
+  virtual bool set_up(const SparseMatrixR& a) = 0;
+  /// Iterates from the guess in x towards tolerance(); returns the iterations taken.
+  virtual int iterate(const SparseMatrixR& a, const Eigen::VectorXd& b, Eigen::VectorXd& x) = 0;
+
+  bool factor(const SparseMatrixR&) final {
+    pending_ = true;
+    return true;
+  }
+  SolveReport solve_factored(const SparseMatrixR& a, const Eigen::VectorXd& b, Eigen::VectorXd& x) final;
+  double set_tolerance(double tolerance) final {
+    const double previous = tolerance_;
+    tolerance_ = tolerance;
+    return previous;
+  }
+
+  double tolerance_;
+  bool pending_ = false;  ///< the matrix of the last solve() is not set up yet
+};
+
 }  // namespace isphbs
