@@ -509,8 +509,8 @@ Scene build_scene(const LoadedCase& loaded) {
                  format_count("dummy particles", ps.count(Kind::dummy) + ps.count(Kind::body_dummy)));
   said.push_back(std::string("viscous term: ") + (c.fluid.viscosity > 0.0 ? "on" : "off (viscosity = 0)"));
   said.push_back(std::string("particle shifting: ") + (c.fluid.shifting > 0.0 ? "on" : "off"));
-  said.push_back("PPE solver: " + c.fluid.solver.method +
-                 (c.fluid.solver.method == "umfpack" ? std::string() : " + " + c.fluid.solver.preconditioner));
+  said.push_back("PPE solver: " + scene.fluid.solver.method +
+                 (scene.fluid.solver.method == "umfpack" ? std::string() : " + " + scene.fluid.solver.preconditioner));
 
   // The domain: everything built, with a margin of a tenth of its size; fluid leaving it is lost.
   const Vec2 margin = 0.1 * (hi - lo) + Vec2::Constant(4.0 * dx);
