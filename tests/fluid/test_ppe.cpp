@@ -211,39 +211,40 @@ TEST(Ppe, HydrostaticPressureIsReproducedToSolverToleranceOnEveryGeometryAndSolv
   // Each geometry twice: with the default wall-row quality, and with fluid.wall_row_quality
   // = 1, which replaces every wall row with a negative coefficient (the water-line wall at
   // least, q = 0.34) by the extrapolation (16c) — exact for hydrostatics too.
-  for (const HydrostaticCase& c : cases)
-   for (const double quality : {FluidParameters{}.wall_row_quality, 1.0}) {
-    SCOPED_TRACE(c.name + ", wall_row_quality " + std::to_string(quality));
-    Tank t = make_tank(L, D, dx, c.wall, c.theta, c.jitter);
-    t.params.wall_row_quality = quality;
-    Assembly a;
-    assemble(t, [](const Vec2&) { return 0.0; }, a);
-    // Every wet row has a regular SFDI stencil, and the walls above the water are dry.
-    EXPECT_EQ(a.system.singular_rows, 0);
-    EXPECT_GT(a.system.dry_walls, 0);
-    if (quality == 1.0) {
-      EXPECT_GT(a.system.extrapolated_walls, 0);
-    }
-    // P = ρ g (D − y) in the tank frame, ρ g·(x − x_s) in the rotated one.
-    const auto p_exact = [&](std::size_t i) { return kRho * kG * (D - t.local(i).y()); };
-    // Each row holds exactly for linear P: SFDI and the corrected Laplacian are exact for
-    // linear fields, the dummy extrapolation (17) is exact for hydrostatics, and P vanishes
-    // at xᵢ + δn of every free-surface particle. So the exact pressure satisfies every row
-    // to round-off: ~100 terms of relative error 1.1e-16 each (observed ≤ 6e-15); bound 1e-12.
-    // Dry walls (above the water line) carry P = 0 by design.
-    EXPECT_LT(exact_row_residual(a, [&](std::size_t k) { return a.active[k] ? p_exact(k) : 0.0; }), 1e-12);
-    for (const auto& [method, pre] : solvers) {
-      SCOPED_TRACE(method + "/" + pre);
-      SolveReport report;
-      const auto p = solve(a, t.ps.size(), method, pre, &report);
-      EXPECT_TRUE(report.converged) << "residual " << report.residual << " after " << report.iterations;
-      // Solved to a relative residual of 1e-12 (UMFPACK: backward stable); the error in P
-      // is at most κ(A)·1e-12, observed ≤ 5e-13 ρgD on these 600–900-unknown systems.
-      // Bound: 1e-9 ρgD, which a single wrong coefficient anywhere would exceed by orders.
-      double worst = 0.0;
-      for (std::size_t i = 0; i < t.ps.size(); ++i)
-        if (!is_dummy(t.ps.kind[i]) && a.active[i]) worst = std::max(worst, std::abs(p[i] - p_exact(i)));
-      EXPECT_LT(worst, 1e-9 * kRho * kG * D);
+  for (const HydrostaticCase& c : cases) {
+    for (const double quality : {FluidParameters{}.wall_row_quality, 1.0}) {
+      SCOPED_TRACE(c.name + ", wall_row_quality " + std::to_string(quality));
+      Tank t = make_tank(L, D, dx, c.wall, c.theta, c.jitter);
+      t.params.wall_row_quality = quality;
+      Assembly a;
+      assemble(t, [](const Vec2&) { return 0.0; }, a);
+      // Every wet row has a regular SFDI stencil, and the walls above the water are dry.
+      EXPECT_EQ(a.system.singular_rows, 0);
+      EXPECT_GT(a.system.dry_walls, 0);
+      if (quality == 1.0) {
+        EXPECT_GT(a.system.extrapolated_walls, 0);
+      }
+      // P = ρ g (D − y) in the tank frame, ρ g·(x − x_s) in the rotated one.
+      const auto p_exact = [&](std::size_t i) { return kRho * kG * (D - t.local(i).y()); };
+      // Each row holds exactly for linear P: SFDI and the corrected Laplacian are exact for
+      // linear fields, the dummy extrapolation (17) is exact for hydrostatics, and P vanishes
+      // at xᵢ + δn of every free-surface particle. So the exact pressure satisfies every row
+      // to round-off: ~100 terms of relative error 1.1e-16 each (observed ≤ 6e-15); bound 1e-12.
+      // Dry walls (above the water line) carry P = 0 by design.
+      EXPECT_LT(exact_row_residual(a, [&](std::size_t k) { return a.active[k] ? p_exact(k) : 0.0; }), 1e-12);
+      for (const auto& [method, pre] : solvers) {
+        SCOPED_TRACE(method + "/" + pre);
+        SolveReport report;
+        const auto p = solve(a, t.ps.size(), method, pre, &report);
+        EXPECT_TRUE(report.converged) << "residual " << report.residual << " after " << report.iterations;
+        // Solved to a relative residual of 1e-12 (UMFPACK: backward stable); the error in P
+        // is at most κ(A)·1e-12, observed ≤ 5e-13 ρgD on these 600–900-unknown systems.
+        // Bound: 1e-9 ρgD, which a single wrong coefficient anywhere would exceed by orders.
+        double worst = 0.0;
+        for (std::size_t i = 0; i < t.ps.size(); ++i)
+          if (!is_dummy(t.ps.kind[i]) && a.active[i]) worst = std::max(worst, std::abs(p[i] - p_exact(i)));
+        EXPECT_LT(worst, 1e-9 * kRho * kG * D);
+      }
     }
   }
 }
