@@ -62,7 +62,7 @@ const std::vector<CoupledCase> kSuite{
     // run to 2 s. The roll decay runs 1.25 s, about one roll period: from t ≈ 1.28 s on it
     // splits into two branches under changes that should not matter (PPE preconditioner,
     // tolerance 1e-8 or 1e-10, the order of the assembly's sums), one of which carries a
-    // one-step load spike at t = 1.34 s (fy 6.6 m g) from the hull's bottom corner — a known
+    // one-step load spike at t = 1.34 s (fy 6.5 m g) from the hull's bottom corner — a known
     // defect (docs/validation.md, roll decay), which a reference must not freeze in.
     {"heave_decay", "--set fluid.dx=0.02 --set time.end=1.5", 30.0},
     {"roll_decay", "--set fluid.dx=0.02 --set time.end=1.25", 30.0},
