@@ -11,6 +11,7 @@
 #include "bodies/mass_properties.h"
 #include "bodies/registry.h"
 #include "coupling/body_outline.h"
+#include "fluid/pressure_solver.h"
 #include "fluid/fluid_fill.h"
 #include "fluid/polyline.h"
 #include "fluid/wall_particles.h"
@@ -228,13 +229,8 @@ FluidParameters fluid_parameters(const CaseConfig& c) {
   p.density_relaxation = c.fluid.density_relaxation;
   p.pressure_floor = c.fluid.pressure_floor;
   p.wall_row_quality = c.fluid.wall_row_quality;
-  p.solver.method = c.fluid.solver.method;
-  // ILU(0), the default, is not symmetric: CG takes Jacobi in its place (case-format.md).
-  p.solver.preconditioner = c.fluid.solver.method == "cg" && c.fluid.solver.preconditioner == "ilu0"
-                                ? std::string("jacobi")
-                                : c.fluid.solver.preconditioner;
-  p.solver.tolerance = c.fluid.solver.tolerance;
-  p.solver.max_iterations = c.fluid.solver.max_iterations;
+  const SolverConfig& s = c.fluid.solver;
+  p.solver = PressureSolver::effective({s.method, s.preconditioner, s.tolerance, s.max_iterations});
   return p;
 }
 

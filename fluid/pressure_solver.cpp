@@ -163,6 +163,11 @@ class UmfpackPressureSolver final : public PressureSolver {
 
 }  // namespace
 
+PressureSolverSettings PressureSolver::effective(PressureSolverSettings s) {
+  if (s.method == "cg" && s.preconditioner == "ilu0") s.preconditioner = "jacobi";
+  return s;
+}
+
 std::string PressureSolver::unavailable(const PressureSolverSettings& s) {
   if (s.method == "umfpack") return {};
   if (s.method == "bicgstab") {

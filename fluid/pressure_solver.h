@@ -41,6 +41,9 @@ class PressureSolver {
   static std::unique_ptr<PressureSolver> create(const PressureSolverSettings& settings);
   /// Why create() would refuse these settings; empty when it would not.
   static std::string unavailable(const PressureSolverSettings& settings);
+  /// The settings a run solves with for these as written: ILU(0), the default, is not
+  /// symmetric, so CG takes Jacobi in its place (case-format.md, fluid.solver).
+  static PressureSolverSettings effective(PressureSolverSettings settings);
 
  private:
   /// Preconditioner set-up or factorisation; false when it fails.

@@ -459,6 +459,8 @@ TEST(Ppe, IterativeSolversReuseTheirSetUpAndSkipAConvergedWarmStart) {
 TEST(Ppe, UnavailableSolversAreNamedAndRefused) {
   EXPECT_EQ(PressureSolver::unavailable({"bicgstab", "ilu0", 1e-8, 10}), "");
   EXPECT_NE(PressureSolver::unavailable({"cg", "ilu0", 1e-8, 10}), "");
+  EXPECT_EQ(PressureSolver::effective({"cg", "ilu0", 1e-8, 10}).preconditioner, "jacobi");
+  EXPECT_EQ(PressureSolver::effective({"bicgstab", "ilu0", 1e-8, 10}).preconditioner, "ilu0");
   EXPECT_THROW(PressureSolver::create({"bicgstab", "amg", 1e-8, 10}), std::invalid_argument);
   EXPECT_THROW(PressureSolver::create({"cg", "boomeramg", 1e-8, 10}), std::invalid_argument);
 #ifdef ISPHBS_HAVE_HYPRE
