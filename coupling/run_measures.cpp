@@ -35,13 +35,45 @@ BodyLoad viscous_load(const ParticleSet& ps, std::span<const Vec2> traction, int
   return load;
 }
 
-double surface_elevation(const ParticleSet& ps, double x, double dx, double still_level) {
-  double top = -std::numeric_limits<double>::infinity();
+double surface_elevation(const ParticleSet& ps, double x, const FluidParameters& fluid, double still_level) {
+  const double support = fluid.kernel.support(), v = fluid.volume();
+  std::vector<Vec2> strip;
+  double top = -std::numeric_limits<double>::infinity(), bottom = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < ps.size(); ++i)
-    if (is_fluid(ps.kind[i]) && std::abs(ps.position[i].x() - x) < 1.5 * dx)
+    if (is_fluid(ps.kind[i]) && std::abs(ps.position[i].x() - x) < support) {
+      strip.push_back(ps.position[i]);
       top = std::max(top, ps.position[i].y());
-  if (!std::isfinite(top)) return std::numeric_limits<double>::quiet_NaN();
-  return top + 0.5 * dx - still_level;
+      bottom = std::min(bottom, ps.position[i].y());
+    }
+  if (strip.empty()) return std::numeric_limits<double>::quiet_NaN();
+  // Beside a wall the fluid alone fills only part of the kernel: the wall and dummy
+  // particles below the highest fluid particle complete it (those above are the dry wall,
+  // which must not read as water).
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (is_solid(ps.kind[i]) && std::abs(ps.position[i].x() - x) < support && ps.position[i].y() <= top)
+      strip.push_back(ps.position[i]);
+  const double half = 0.5 * fluid.lattice_kernel_sum();
+  const auto excess = [&](double y) {
+    double sigma = 0.0;
+    for (const Vec2& p : strip) sigma += v * fluid.kernel.value((p - Vec2(x, y)).norm());
+    return sigma - half;
+  };
+  // Walk down from above the highest particle (σ = 0 there) in steps of dx/8 to the first
+  // point inside, then bisect the crossing: the highest σ = σ₀/2 point of the line.
+  const double step = fluid.dx / 8.0;
+  double above = top + support;
+  for (double y = above - step; y >= bottom - step; y -= step) {
+    if (excess(y) >= 0.0) {
+      double lo = y, hi = above;
+      for (int k = 0; k < 30 && hi - lo > 1e-9 * fluid.dx; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        (excess(mid) >= 0.0 ? lo : hi) = mid;
+      }
+      return 0.5 * (lo + hi) - still_level;
+    }
+    above = y;
+  }
+  return std::numeric_limits<double>::quiet_NaN();
 }
 
 double pressure_at(const ParticleSet& ps, const Vec2& point, const FluidParameters& fluid) {

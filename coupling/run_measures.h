@@ -19,9 +19,13 @@ BodyLoad viscous_load(const ParticleSet& particles, std::span<const Vec2> tracti
 /// The same for a pressure field other than the particles' own (one value per particle).
 BodyLoad pressure_load(const ParticleSet& particles, std::span<const double> pressure, int index, const Vec2& centre);
 
-/// Free-surface elevation at x: the top of the highest fluid particle within 1.5 dx of x
-/// (its centre + dx/2), relative to `still_level`; NaN when no fluid stands there.
-double surface_elevation(const ParticleSet& particles, double x, double dx, double still_level);
+/// Free-surface elevation at x relative to `still_level`: the highest point of the vertical
+/// line through x where the kernel sum σ(y) = Σⱼ V W(|(x, y) − xⱼ|) reaches half the
+/// full-lattice σ₀ (docs/method.md §8, gauges); j runs over the fluid and, beside a wall,
+/// the solid particles below the highest fluid particle. On a lattice that is the top row
+/// + dx/2 to within 0.02 dx; a lone splash particle (σ ≤ V W(0) ≈ σ₀/3) does not count.
+/// NaN when nothing reaches σ₀/2 on the line.
+double surface_elevation(const ParticleSet& particles, double x, const FluidParameters& fluid, double still_level);
 
 /// Pressure at a point: Shepard average of fluid and wall particles within the kernel
 /// support (dummies left out: they carry extrapolated values); NaN when none is near.

@@ -84,7 +84,7 @@ void RunOutputs::write(double time, const Scene& scene, const std::vector<BodyLo
   if (gauges_) {
     std::vector<CsvCell> row{CsvCell(time)};
     for (const auto& g : config_.gauges) {
-      const double eta = surface_elevation(ps, g.x, scene.fluid.dx, scene.still_water_level);
+      const double eta = surface_elevation(ps, g.x, scene.fluid, scene.still_water_level);
       row.emplace_back(eta);
       recorded.add("gauge." + g.name, time, eta);
     }

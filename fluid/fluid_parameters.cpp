@@ -18,4 +18,12 @@ double FluidParameters::laplacian_scale() const {
   return sum / 4.0;
 }
 
+double FluidParameters::lattice_kernel_sum() const {
+  const int reach = static_cast<int>(std::ceil(kernel.support() / dx)) + 1;
+  double sum = 0.0;
+  for (int a = -reach; a <= reach; ++a)
+    for (int b = -reach; b <= reach; ++b) sum += volume() * kernel.value(dx * std::hypot(a, b));
+  return sum;
+}
+
 }  // namespace isphbs

@@ -43,6 +43,9 @@ struct FluidParameters {
   /// c₀ of eq. (9b): on a full lattice the Shao–Lo sum gives c₀∇² (c₀ ≈ 0.963 for
   /// Wendland C2 at h/dx = 1.3, η = 0.1h), so its weights are divided by c₀.
   double laplacian_scale() const;
+  /// σ₀ = Σⱼ Vⱼ Wᵢⱼ over a full square lattice, self included: the reference number density
+  /// of eq. (3) and the gauge's surface criterion σ = σ₀/2.
+  double lattice_kernel_sum() const;
 };
 
 }  // namespace isphbs

@@ -100,14 +100,9 @@ void fluid_moments(std::size_t i, std::span<const Vec2> x, std::span<const int> 
 }  // namespace
 
 IsphStep::IsphStep(FluidParameters params)
-    : params_(std::move(params)), solver_(PressureSolver::create(params_.solver)) {
-  // σ₀ = Σ Vⱼ Wᵢⱼ over a full square lattice (self included): the reference of eq. (3).
-  const double dx = params_.dx, h = params_.h();
-  const int reach = static_cast<int>(std::ceil(2.0 * h / dx)) + 1;
-  for (int a = -reach; a <= reach; ++a)
-    for (int b = -reach; b <= reach; ++b)
-      sigma0_ += params_.volume() * params_.kernel.value(dx * std::hypot(a, b));
-}
+    : params_(std::move(params)),
+      solver_(PressureSolver::create(params_.solver)),
+      sigma0_(params_.lattice_kernel_sum()) {}
 
 void IsphStep::search_neighbours(const ParticleSet& ps) {
   const auto t0 = Clock::now();
