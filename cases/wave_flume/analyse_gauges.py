@@ -1,20 +1,35 @@
 #!/usr/bin/python3
-"""Wave height and period at the gauges of a wave_flume run (issue #4 acceptance).
+"""Wave height, period and reflection at the gauges of a wave-flume run (issue #4 acceptance).
 
-usage: analyse_gauges.py RUN_DIR [--height 0.1] [--period 1.2] [--depth 0.4] [--ramp 2.4]
+usage: analyse_gauges.py RUN_DIR [--min-wavelengths 2] [--max-wavelengths 3] [--json FILE]
 
-Each gauge is read from the time the ramped wave train has passed it, x/c_g + ramp + T
-(group velocity of linear theory), to the end of the run. Period: mean of the
-zero-up-crossing intervals (interpolated) of the signal less its mean and linear drift. Height: mean crest-to-trough height of the
-zero-up-crossing waves, and twice the first-harmonic amplitude of a least-squares fit of
-mean, drift, first and second harmonic at the measured period.
+Everything is read from RUN_DIR/case.yaml (the run's effective case: maker, absorber,
+gauges) and RUN_DIR/gauges.csv. Distances are measured from the maker: the paddle's rest
+position for a piston or flap, the inner edge (`to`) of a relaxation inlet.
+
+Height and period, at every gauge: the window opens when the ramped train has passed the
+gauge, x/c_g + ramp + T (linear group velocity), and closes when the first wave reflected
+at the absorber's inner edge can be back, so that the measured wave is the generated one.
+Period: mean zero-up-crossing interval of the signal less its mean and linear drift.
+Height: mean crest-to-trough height of those waves. Target: within 10 % of H, 1 % of T at
+gauges 2-3 wavelengths from the maker.
+
+Reflection (two-gauge method of Goda & Suzuki 1976, in its least-squares form over every
+gauge pair or more, Mansard & Funke 1980): over whole periods after the reflected train has
+returned to every gauge, fit each gauge's first harmonic Z(x) = a - i b of
+eta = a cos(w t) + b sin(w t), and solve Z(x) = A_I exp(-i k x) + A_R exp(i k x) by least
+squares. K_R = |A_R| / |A_I|. Gauges half a wavelength apart carry no information about the
+split (the 2x2 system is singular there), so each case pairs gauges a quarter wavelength
+apart. Target: K_R < 10 %.
 """
 import argparse
 import csv
+import json
 import math
 import sys
 
 import numpy as np
+import yaml
 
 
 def wavenumber(omega, depth, g=9.81):
@@ -26,58 +41,110 @@ def wavenumber(omega, depth, g=9.81):
     return k
 
 
+def first_harmonic(ts, eta, omega):
+    """Least-squares mean, drift, first and second harmonic; returns the complex Z = a - i b."""
+    A = np.column_stack([np.ones_like(ts), ts, np.cos(omega * ts), np.sin(omega * ts),
+                         np.cos(2 * omega * ts), np.sin(2 * omega * ts)])
+    c, *_ = np.linalg.lstsq(A, eta, rcond=None)
+    return complex(c[2], -c[3])
+
+
+def zero_up_crossing(ts, eta):
+    drift = np.polyfit(ts, eta, 1)
+    e = eta - np.polyval(drift, ts)
+    up = [i for i in range(len(e) - 1) if e[i] < 0 <= e[i + 1]]
+    cross = [ts[i] + (ts[i + 1] - ts[i]) * (-e[i]) / (e[i + 1] - e[i]) for i in up]
+    periods = np.diff(cross)
+    heights = [e[up[m]:up[m + 1] + 1].max() - e[up[m]:up[m + 1] + 1].min() for m in range(len(up) - 1)]
+    return periods, np.array(heights), eta.mean(), drift[0]
+
+
 def main():
     p = argparse.ArgumentParser()
     p.add_argument("run")
-    p.add_argument("--height", type=float, default=0.1)
-    p.add_argument("--period", type=float, default=1.2)
-    p.add_argument("--depth", type=float, default=0.4)
-    p.add_argument("--ramp", type=float, default=2.4)
-    p.add_argument("--maker-x", type=float, default=0.0)
-    p.add_argument("--gauge-x", type=float, nargs="*", default=[3.87, 4.84, 5.81])
+    p.add_argument("--min-wavelengths", type=float, default=2.0)
+    p.add_argument("--max-wavelengths", type=float, default=3.0)
+    p.add_argument("--json", help="write the figures to this file")
     a = p.parse_args()
+
+    with open(f"{a.run}/case.yaml") as f:
+        case = yaml.safe_load(f)
+    maker = case["waves"]["maker"]
+    absorber = case["waves"].get("absorber")
+    H, T, d = float(maker["height"]), float(maker["period"]), float(maker["depth"])
+    ramp = float(maker.get("ramp", 0.0))
+    x_maker = float(maker["to"]) if maker["type"] == "relaxation" else float(maker.get("x", 0.0))
+    x_abs = float(absorber["from"]) if absorber else None
+    gauge_x = {g["name"]: float(g["x"]) for g in case.get("gauges", [])}
 
     with open(f"{a.run}/gauges.csv") as f:
         rows = list(csv.reader(f))
     names, data = rows[0][1:], np.array([[float(v) for v in r] for r in rows[1:]])
     t = data[:, 0]
-    omega = 2 * math.pi / a.period
-    k = wavenumber(omega, a.depth)
-    kd = k * a.depth
+    omega = 2 * math.pi / T
+    k = wavenumber(omega, d)
+    kd = k * d
     cg = 0.5 * (1 + 2 * kd / math.sinh(2 * kd)) * omega / k
     L = 2 * math.pi / k
-    print(f"target H = {a.height} m, T = {a.period} s; L = {L:.3f} m, c_g = {cg:.3f} m/s")
+    print(f"target H = {H} m, T = {T} s; L = {L:.3f} m, c_g = {cg:.3f} m/s; maker at x = {x_maker} m, "
+          f"absorber from {x_abs} m; run to {t[-1]:.2f} s")
+    result = {"target": {"H": H, "T": T, "L": L}, "gauges": {}, "reflection": None}
     ok = True
     for j, name in enumerate(names):
-        x = a.gauge_x[j] if j < len(a.gauge_x) else float("nan")
-        t0 = (x - a.maker_x) / cg + a.ramp + a.period
-        sel = t >= t0
+        x = gauge_x.get(name, float("nan"))
+        n_L = (x - x_maker) / L
+        t0 = (x - x_maker) / cg + ramp + T
+        t1 = t[-1] if x_abs is None else ramp + (2 * x_abs - x_maker - x) / cg
+        sel = (t >= t0) & (t <= t1)
         ts, eta = t[sel], data[sel, j + 1]
+        counted = a.min_wavelengths <= n_L <= a.max_wavelengths
         if len(ts) < 10:
-            print(f"{name} (x = {x} m, {(x - a.maker_x) / L:.2f} L): window from {t0:.2f} s is empty")
-            ok = False
+            print(f"{name} (x = {x} m, {n_L:.2f} L): window {t0:.2f}-{t1:.2f} s is empty")
+            ok = ok and not counted
             continue
-        # Remove the mean and a linear drift: the fluid's volume drift raises the level slowly.
-        drift = np.polyfit(ts, eta, 1)
-        mean = eta.mean()
-        e = eta - np.polyval(drift, ts)
-        up = [i for i in range(len(e) - 1) if e[i] < 0 <= e[i + 1]]
-        cross = [ts[i] + (ts[i + 1] - ts[i]) * (-e[i]) / (e[i + 1] - e[i]) for i in up]
-        periods = np.diff(cross)
-        heights = [e[up[m]:up[m + 1] + 1].max() - e[up[m]:up[m + 1] + 1].min() for m in range(len(up) - 1)]
-        T = periods.mean() if len(periods) else float("nan")
-        Hz = float(np.mean(heights)) if heights else float("nan")
-        w = 2 * math.pi / T if len(periods) else omega
-        A = np.column_stack([np.ones_like(ts), ts, np.cos(w * ts), np.sin(w * ts), np.cos(2 * w * ts), np.sin(2 * w * ts)])
-        c, *_ = np.linalg.lstsq(A, eta, rcond=None)
-        H1 = 2 * math.hypot(c[2], c[3])
-        H2 = 2 * math.hypot(c[4], c[5])
-        eH, eT = (Hz - a.height) / a.height, (T - a.period) / a.period
-        ok = ok and abs(eH) <= 0.10 and abs(eT) <= 0.01
-        print(f"{name} (x = {x} m, {(x - a.maker_x) / L:.2f} L): window {t0:.2f}-{ts[-1]:.2f} s, "
-              f"{len(periods)} waves; T = {T:.4f} s ({100 * eT:+.2f} %), H (zero-up-crossing) = {Hz:.4f} m "
-              f"({100 * eH:+.1f} %), first harmonic 2a1 = {H1:.4f} m, second 2a2 = {H2:.4f} m, mean level {mean:+.4f} m, drift {drift[0]:+.4f} m/s")
-    print("within 10 % of H and 1 % of T at every gauge:" , "yes" if ok else "no")
+        periods, heights, mean, drift = zero_up_crossing(ts, eta)
+        Tm = periods.mean() if len(periods) else float("nan")
+        Hm = heights.mean() if len(heights) else float("nan")
+        eH, eT = (Hm - H) / H, (Tm - T) / T
+        passed = len(periods) >= 2 and abs(eH) <= 0.10 and abs(eT) <= 0.01
+        if counted:
+            ok = ok and passed
+        result["gauges"][name] = {"x": x, "wavelengths": n_L, "window": [t0, t1], "waves": len(periods),
+                                  "T": Tm, "T_error": eT, "H": Hm, "H_error": eH, "mean_level": mean,
+                                  "drift": drift, "counted": counted}
+        print(f"{name} (x = {x} m, {n_L:.2f} L{'' if counted else ', not counted'}): window {t0:.2f}-{t1:.2f} s, "
+              f"{len(periods)} waves; T = {Tm:.4f} s ({100 * eT:+.2f} %), H = {Hm:.4f} m ({100 * eH:+.1f} %), "
+              f"mean level {mean:+.4f} m, drift {drift:+.5f} m/s")
+    print(f"H within 10 % and T within 1 % at the gauges {a.min_wavelengths:g}-{a.max_wavelengths:g} L "
+          f"from the maker: {'yes' if ok else 'no'}")
+
+    # Reflection: whole periods after the reflected train is back at every gauge.
+    if x_abs is not None:
+        xs = np.array([gauge_x[n] for n in names if n in gauge_x])
+        cols = [j for j, n in enumerate(names) if n in gauge_x]
+        t_back = ramp + (2 * x_abs - x_maker - xs.min()) / cg + T
+        n_per = math.floor((t[-1] - t_back) / T)
+        if n_per < 2:
+            print(f"reflection: needs the run to last past {t_back + 2 * T:.2f} s (two periods of reflected waves)")
+            ok = False
+        else:
+            sel = t >= t[-1] - n_per * T
+            Z = np.array([first_harmonic(t[sel], data[sel, j + 1], omega) for j in cols])
+            M = np.column_stack([np.exp(-1j * k * xs), np.exp(1j * k * xs)])
+            (AI, AR), *_ = np.linalg.lstsq(M, Z, rcond=None)
+            KR = abs(AR) / abs(AI)
+            resid = np.linalg.norm(M @ np.array([AI, AR]) - Z) / np.linalg.norm(Z)
+            result["reflection"] = {"window": [float(t[sel][0]), float(t[-1])], "periods": n_per,
+                                    "incident_H": 2 * abs(AI), "reflected_H": 2 * abs(AR), "K_R": KR,
+                                    "fit_residual": resid, "gauges": [names[j] for j in cols]}
+            print(f"reflection over {n_per} periods ({t[sel][0]:.2f}-{t[-1]:.2f} s), {len(cols)} gauges: "
+                  f"incident 2|A_I| = {2 * abs(AI):.4f} m, reflected 2|A_R| = {2 * abs(AR):.4f} m, "
+                  f"K_R = {100 * KR:.1f} % (fit residual {100 * resid:.1f} %): {'< 10 %' if KR < 0.1 else 'NOT < 10 %'}")
+            ok = ok and KR < 0.1
+    result["pass"] = ok
+    if a.json:
+        with open(a.json, "w") as f:
+            json.dump(result, f, indent=1)
     return 0 if ok else 1
 
 

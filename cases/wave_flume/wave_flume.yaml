@@ -3,31 +3,36 @@ description: >
   Piston wave flume (references.md section 6, issue #4): depth d = 0.4 m, regular waves
   H = 0.1 m, T = 1.2 s (L = 1.94 m, kd = 1.30, H/L = 0.052), Biesel stroke with Madsen's
   second-order correction, ramped over two periods; gauges two, two and a half and three
-  wavelengths from the paddle; a relaxation absorber of 1.5 wavelengths at the far end.
-  Target at the gauges: H within 10 %, T within 1 %.
-time: {end: 10.8, cfl: 0.2, dt_max: 2.0e-3, output_interval: 0.05}
+  wavelengths from the paddle, each with a partner a quarter wavelength on for the
+  reflection analysis; a relaxation absorber of 1.5 wavelengths from x = 8 m, far enough
+  that its reflection is back at the 3 L gauge only after 2-3 settled waves have passed it.
+  Target at the gauges: H within 10 %, T within 1 %, reflection below 10 % (20 s needed).
+  Analyse with analyse_gauges.py RUN_DIR; status in docs/validation.md (wave flume).
+time: {end: 20.0, cfl: 0.2, dt_max: 2.0e-3, output_interval: 0.05}
 fluid:
   dx: 0.02
   viscosity: 1.0e-6
   still_water_level: 0.4
   solver: {method: bicgstab, preconditioner: jacobi, tolerance: 1.0e-6, max_iterations: 1000}
   blocks:
-    - box: {min: [-0.2, 0.0], max: [9.5, 0.4]}   # clipped behind the paddle at x = 0
+    - box: {min: [-0.2, 0.0], max: [11.0, 0.4]}   # clipped behind the paddle at x = 0
 walls:
-  - polyline: [[-0.2, 0.8], [-0.2, 0.0], [9.5, 0.0], [9.5, 0.8]]
+  - polyline: [[-0.2, 0.8], [-0.2, 0.0], [11.0, 0.0], [11.0, 0.8]]
 waves:
   maker: {type: piston, x: 0.0, height: 0.1, period: 1.2, depth: 0.4, theory: second_order, ramp: 2.4}
-  absorber: {type: relaxation, from: 6.5, to: 9.5}
+  absorber: {type: relaxation, from: 8.0, to: 11.0}
 gauges:
   - {name: g2L, x: 3.87}
   - {name: g25L, x: 4.84}
   - {name: g3L, x: 5.81}
+  - {name: g2Lq, x: 4.355}
+  - {name: g1L, x: 1.94}
+  - {name: g1Lq, x: 2.425}
 reference:
   - {name: period_2L, quantity: period.g2L, value: 1.2, tolerance: 0.01, t_min: 6.6}
   - {name: period_3L, quantity: period.g3L, value: 1.2, tolerance: 0.01, t_min: 8.4}
 output:
   fields: [velocity, pressure]
-# Measured (dx = 0.02, 1 thread, 10.8 s simulated in 10.7 min wall, analyse_gauges.py):
-# g2L T = 1.216 s (+1.3 %), H = 0.102 m (+1.7 %) over the only 2 settled waves; g25L and
-# g3L have 1 settled wave each and read H +31 % / +58 %; volume drift +4.2 % raises the mean
-# level by 2.7-3.7 cm. Not yet within the issue's 10 % / 1 %: longer runs and finer dx needed.
+# Measured (dx = 0.02, 1 thread, docs/validation.md "Wave flume"): the run stops at t = 10.2 s
+# (blow-up beside the paddle's foot, where fluid has moved at ~2 m/s since t = 7 s); up to
+# then g25L reads T +5 %, H +32 % on its one settled wave. Not within the targets.
