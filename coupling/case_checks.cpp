@@ -212,6 +212,41 @@ void check_wave_theory(const WaveMakerConfig& maker, double gravity, const CaseD
                           std::string(v.breaking ? "the wave breaks: " : "outside the wave theory: ") + v.diagnosis);
 }
 
+std::string interval(double from, double to) {
+  return "[" + format_number(from) + ", " + format_number(to) + "]";
+}
+
+/// Each absorbing zone: from < to, clear of the other zones and of a relaxation maker's zone
+/// (where zones overlap each blends in turn, and an absorber would cancel the generated
+/// wave), and ahead of a paddle (no fluid lies behind it, and a zone over it would hold
+/// still the water the paddle moves).
+void check_absorbers(const WavesConfig& waves, const CaseDocument& document) {
+  const std::vector<AbsorberConfig>& zones = waves.absorbers;
+  for (std::size_t j = 0; j < zones.size(); ++j) {
+    const AbsorberConfig& a = zones[j];
+    const std::string from = join_path(a.key_path, "from");
+    if (a.from >= a.to)
+      throw document.error_at(join_path(a.key_path, "to"), "the absorbing zone needs from < to, got from = " +
+                                                               format_number(a.from) + ", to = " + format_number(a.to));
+    for (std::size_t i = 0; i < j; ++i)
+      if (const AbsorberConfig& b = zones[i]; a.from < b.to && b.from < a.to)
+        throw document.error_at(from, "the absorbing zone " + interval(a.from, a.to) + " overlaps " + b.key_path +
+                                          " " + interval(b.from, b.to) + ": absorbing zones must not overlap");
+    const auto& maker = waves.maker;
+    if (!maker) continue;
+    if (maker->type == "relaxation" && a.from < maker->to && maker->from < a.to)
+      throw document.error_at(from, "the absorbing zone " + interval(a.from, a.to) + " overlaps the generation zone " +
+                                        interval(maker->from, maker->to));
+    if (maker->type != "relaxation" && a.from <= maker->x) {
+      const std::string over = a.to > maker->x ? "the paddle at x = " + format_number(maker->x) +
+                                                     " lies inside the absorbing zone " + interval(a.from, a.to) + "; "
+                                               : "";
+      throw document.error_at(from, over + "the absorbing zone must lie ahead of the paddle (x > " +
+                                        format_number(maker->x) + "), got from = " + format_number(a.from));
+    }
+  }
+}
+
 void check_waves(const WavesConfig& waves, double gravity, const CaseDocument& document) {
   if (const auto& maker = waves.maker) {
     const bool relaxation = maker->type == "relaxation";
@@ -237,23 +272,8 @@ void check_waves(const WavesConfig& waves, double gravity, const CaseDocument& d
                                   format_number(maker->hinge_depth) + " is not below depth " +
                                   format_number(maker->depth));
     check_wave_theory(*maker, gravity, document);
-    if (const auto& absorber = waves.absorber) {
-      if (relaxation && absorber->from < maker->to && maker->from < absorber->to)
-        throw document.error_at("waves.absorber.from",
-                                "the absorbing zone [" + format_number(absorber->from) + ", " +
-                                    format_number(absorber->to) + "] overlaps the generation zone [" +
-                                    format_number(maker->from) + ", " + format_number(maker->to) + "]");
-      if (!relaxation && absorber->from <= maker->x)
-        throw document.error_at("waves.absorber.from",
-                                "the absorbing zone must lie ahead of the paddle (x > " +
-                                    format_number(maker->x) + "), got from = " +
-                                    format_number(absorber->from));
-    }
   }
-  if (const auto& absorber = waves.absorber; absorber && absorber->from >= absorber->to)
-    throw document.error_at("waves.absorber.to", "the absorbing zone needs from < to, got from = " +
-                                                     format_number(absorber->from) +
-                                                     ", to = " + format_number(absorber->to));
+  check_absorbers(waves, document);
 }
 
 void check_probes(const CaseConfig& config, const CaseDocument& document) {

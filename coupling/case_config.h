@@ -141,11 +141,16 @@ struct WaveMakerConfig {
 struct AbsorberConfig {
   std::string type = "relaxation";
   double from = 0.0, to = 0.0;
+  /// left | right: the tank end the zone absorbs toward, where its weight reaches the still
+  /// water; absent: the end the zone is nearer (coupling/wave_absorbers.h).
+  std::optional<std::string> end;
+  std::string key_path;  ///< waves.absorber (a single map) or waves.absorber.N, for messages
 };
 
 struct WavesConfig {
   std::optional<WaveMakerConfig> maker;
-  std::optional<AbsorberConfig> absorber;
+  /// `waves.absorber`: one map or a list of them; empty when there is none.
+  std::vector<AbsorberConfig> absorbers;
 };
 
 struct CouplingConfig {

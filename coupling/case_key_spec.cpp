@@ -69,7 +69,8 @@ void visit_keys(const MapSpec& spec, const std::string& prefix,
     const std::string path = join_path(prefix, key.name);
     visit(path, key);
     if (key.entries == nullptr) continue;
-    visit_keys(*key.entries, key.type == ValueType::map_list ? join_path(path, "*") : path, visit);
+    const bool indexed = key.type == ValueType::map_list && !key.single_map;
+    visit_keys(*key.entries, indexed ? join_path(path, "*") : path, visit);
   }
 }
 

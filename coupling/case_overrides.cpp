@@ -79,15 +79,20 @@ class Override {
           replace(*child, value);
           return;
         }
+        // A list that may be one map (waves.absorber) is a map where the file writes one, and
+        // is created as one when a key of its entries follows; an index finds it empty.
+        const bool as_map =
+            key->type == ValueType::map ||
+            (key->single_map && (child ? !child->is_sequence() : !as_index(segments[i + 1])));
         if (child == nullptr) {
-          if (key->type != ValueType::map)
+          if (!as_map)
             fail(join_path(path, segments[i + 1]),
                  "index is past the end of '" + path + "', which has " + entries(0));
           child = &node->add(segment, CaseNode::map());
           set_origin(*child, argument_);
         }
         node = child;
-        slot = slot_of(*key);
+        slot = as_map ? Slot{ValueType::map, key->entries.get()} : slot_of(*key);
       } else if (const std::optional<Slot> entry = entry_of(slot)) {
         const std::optional<std::size_t> index = as_index(segment);
         if (!index) fail(join_path(path, segment), "expected a list index after '" + path + "'");

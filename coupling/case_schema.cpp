@@ -286,6 +286,9 @@ MapSpec absorber_keys() {
           .choices({"relaxation"}),
       field("from", &A::from, "m", "x where the zone starts").required().range(coordinate),
       field("to", &A::to, "m", "x where the zone ends").required().range(coordinate),
+      field("end", &A::end, "",
+            "tank end the zone absorbs toward (its outer end); absent: the end it is nearer")
+          .choices({"left", "right"}),
   }};
 }
 
@@ -293,7 +296,9 @@ MapSpec waves_keys() {
   using W = WavesConfig;
   return {{
       section("maker", &W::maker, wave_maker_keys(), "wave generation"),
-      section("absorber", &W::absorber, absorber_keys(), "wave absorption"),
+      // One map, as the key was first written, or a list of them: zones at both ends.
+      section("absorber", &W::absorbers, absorber_keys(), "wave absorption: one zone, or a list of zones")
+          .or_single_map(),
   }};
 }
 

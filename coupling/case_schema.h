@@ -84,6 +84,9 @@ struct KeySpec {
   std::optional<std::size_t> exact_entries;  ///< lists of a fixed length (a joint's two bodies)
   bool distinct_entries = false;             ///< string lists: no entry twice
   std::string only_with;                     ///< a sibling key this key needs (surface → box)
+  /// map_list: a single map is accepted too, as a list of that one entry whose key path has
+  /// no index (`waves.absorber: {from, to}` as it was before it took a list).
+  bool single_map = false;
   std::string unit;                          ///< SI, "-" when dimensionless, "" when not a quantity
   std::string description;
   std::shared_ptr<const MapSpec> entries;  ///< keys of a map, or of each map of a list
@@ -113,7 +116,8 @@ struct MapSpec {
 const MapSpec& case_schema();
 
 /// Visits every key of `spec` depth first, in table order, with its path; the entries of
-/// lists of maps appear as `*` (bodies.*.density).
+/// lists of maps appear as `*` (bodies.*.density), except those of a list that may be
+/// written as a single map, which appear as in that map (waves.absorber.from).
 void for_each_key(const MapSpec& spec,
                   const std::function<void(const std::string& path, const KeySpec& key)>& visit);
 

@@ -163,6 +163,13 @@ class Key {
     spec_.only_with = std::move(sibling);
     return *this;
   }
+  /// A list of maps that may also be written as one map: a key that took one map before it
+  /// took a list keeps reading the files written for it.
+  Key& or_single_map() {
+    spec_.single_map = true;
+    spec_.presence = Presence::optional;  // absent stays absent, as the map it was: no `[]` in case.yaml
+    return *this;
+  }
 
   /// Also sets `member = value` when the key is present: which of several shapes was given.
   template <class T, class V>
@@ -204,8 +211,9 @@ Key<S> field(std::string name, M S::*member, std::string unit, std::string descr
 }
 
 /// A nested map filling a struct member (C), an optional struct (std::optional<C>, absent
-/// when not given) or a list of structs (std::vector<C>, empty when not given). List
-/// entries learn their key path when the struct has a `key_path` member.
+/// when not given) or a list of structs (std::vector<C>, empty when not given; with
+/// or_single_map, one map written alone is a list of one). List entries learn their key
+/// path when the struct has a `key_path` member.
 template <class S, class M>
 Key<S> section(std::string name, M S::*member, MapSpec entries, std::string description) {
   using Optional = typename optional_of<M>::type;
@@ -221,6 +229,12 @@ Key<S> section(std::string name, M S::*member, MapSpec entries, std::string desc
     spec.bind = [member, keys](const std::any& owner, const CaseNode& list,
                                const std::string& path) {
       M& items = std::any_cast<S*>(owner)->*member;
+      if (list.is_map()) {  // a single map (or_single_map): one entry, named without an index
+        items.assign(1, Element{});
+        if constexpr (requires(Element & e) { e.key_path = path; }) items[0].key_path = path;
+        bind_map(*keys, list, std::any(&items[0]), path);
+        return;
+      }
       items.assign(list.children.size(), Element{});
       for (std::size_t i = 0; i < items.size(); ++i) {
         const std::string item_path = join_path(path, i);

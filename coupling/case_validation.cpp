@@ -150,6 +150,10 @@ class Validator {
         map(*key.entries, node, path);
         break;
       case ValueType::map_list:
+        if (key.single_map && node.is_map()) {
+          map(*key.entries, node, path);
+          break;
+        }
         list(key, node, path, "entry");
         for (std::size_t i = 0; i < node.children.size(); ++i)
           map(*key.entries, node.children[i], join_path(path, i));
@@ -204,7 +208,9 @@ class Validator {
   void list(const KeySpec& key, const CaseNode& node, const std::string& path,
             const char* noun) const {
     if (!node.is_sequence())
-      fail(node, path, "expected " + std::string(type_name(key.type)) + ", got " + shown(node));
+      fail(node, path,
+           "expected " + std::string(key.single_map ? "a map of keys or a list of maps" : type_name(key.type)) +
+               ", got " + shown(node));
     const std::size_t n = node.children.size();
     if (key.exact_entries && n != *key.exact_entries)
       fail(node, path,

@@ -11,6 +11,7 @@
 #include "bodies/mass_properties.h"
 #include "bodies/registry.h"
 #include "coupling/body_outline.h"
+#include "coupling/wave_absorbers.h"
 #include "fluid/pressure_solver.h"
 #include "fluid/fluid_fill.h"
 #include "fluid/polyline.h"
@@ -435,20 +436,7 @@ Scene build_scene(const LoadedCase& loaded) {
     }
     said.push_back(d.str());
   }
-  if (const auto& a = c.waves.absorber) {
-    scene.relaxation_zones.push_back(absorption_zone(a->from, a->to, still_water_level));
-    std::ostringstream d;
-    d << "absorber: relaxation zone x in [" << brief(a->from) << ", " << brief(a->to)
-      << "] m towards still water at y = " << brief(still_water_level);
-    if (const auto& m = c.waves.maker) {
-      const double L = RegularWave(m->height, m->period, m->depth, WaveTheory::linear, g).wavelength();
-      d << ", " << brief((a->to - a->from) / L) << " wavelengths long";
-      if (a->to - a->from < L)
-        scene.warnings.push_back("waves.absorber: the zone is " + brief((a->to - a->from) / L) +
-                                 " wavelengths long; shorter than one wavelength it reflects noticeably");
-    }
-    said.push_back(d.str());
-  }
+  add_absorbers(c, still_water_level, scene);
 
   // Fluid blocks, clipped by walls and bodies.
   const double clearance = wall_clearance_fraction * dx;

@@ -36,7 +36,7 @@ struct Scene {
   std::vector<std::unique_ptr<Joint>> joints;
   /// A piston or flap `waves.maker`, whose wall particles the run moves every step.
   std::unique_ptr<PaddleWall> paddle;
-  /// The relaxation maker and absorber, applied to the fluid after every completed step.
+  /// The relaxation maker and absorbers, applied to the fluid after every completed step.
   std::vector<RelaxationZone> relaxation_zones;
   double still_water_level = 0.0;
   Vec2 domain_min = Vec2::Zero(), domain_max = Vec2::Zero();  ///< particles beyond are lost

@@ -38,8 +38,10 @@ RelaxationZone generation_zone(double from, double to, const RegularWave& wave, 
   return {to, from, wave, ramp, still_water_level, time_scale};
 }
 
-RelaxationZone absorption_zone(double from, double to, double still_water_level, double time_scale) {
+RelaxationZone absorption_zone(double from, double to, double still_water_level, double time_scale,
+                               FlumeEnd outer) {
   if (!(from < to)) throw std::invalid_argument("absorption_zone: needs from < to");
+  if (outer == FlumeEnd::left) return {to, from, std::nullopt, 0.0, still_water_level, time_scale};
   return {from, to, std::nullopt, 0.0, still_water_level, time_scale};
 }
 

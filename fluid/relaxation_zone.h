@@ -58,9 +58,15 @@ struct RelaxationZone {
 /// left, as in the `waves.maker: {type: relaxation}` case block).
 RelaxationZone generation_zone(double from, double to, const RegularWave& wave, double ramp,
                                double still_water_level, double time_scale = 0.0);
-/// Outlet zone over [from, to] relaxing to still water, the outer end at `to`
-/// (`waves.absorber`).
-RelaxationZone absorption_zone(double from, double to, double still_water_level, double time_scale = 0.0);
+/// An end of the flume or tank, along x.
+enum class FlumeEnd { left, right };
+
+/// Outlet zone over [from, to] relaxing to still water (`waves.absorber`), its outer end —
+/// where the weight reaches 0 and the water is held still — at `to` for a zone at the right
+/// end of the tank, at `from` for one at the left end: the blend grows toward the wall the
+/// waves run into, and starts gently where they enter the zone.
+RelaxationZone absorption_zone(double from, double to, double still_water_level, double time_scale = 0.0,
+                               FlumeEnd outer = FlumeEnd::right);
 
 /// Eq. (40) for every fluid particle inside a zone: u ← w u + (1 − w) u_target at time t,
 /// w = α_R(χ) or α_R(χ)^{Δt/τ}. Particles outside every zone, and all solid particles, are

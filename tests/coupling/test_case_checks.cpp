@@ -282,6 +282,52 @@ TEST(CaseWaves, AbsorberBehindThePaddleIsRefused) {
                                  "  absorber: {from: 0, to: 0.5}\n",
                       "waves.absorber.from", 9, "must lie ahead of the paddle"));
 }
+// The list form of waves.absorber: every zone is checked as the single map is, and errors
+// name the list entry (lines 7 waves, 8 absorber, entries from line 9).
+const std::string kTwoAbsorbers = kMinimal + "waves:\n  absorber:\n    - {from: 0, to: 0.2}\n";
+
+TEST(CaseWaves, AbsorberListZoneWithFromNotBelowToIsRefusedAtItsEntry) {
+  EXPECT_TRUE(refused(kTwoAbsorbers + "    - {from: 0.9, to: 0.7}\n", "waves.absorber.1.to", 10,
+                      "the absorbing zone needs from < to, got from = 0.9, to = 0.7"));
+  EXPECT_TRUE(refused(kMinimal + "waves:\n  absorber:\n    - {from: 0.5, to: 0.5}\n", "waves.absorber.0.to", 9,
+                      "needs from < to"));
+}
+TEST(CaseWaves, AbsorberListZonesOverlappingEachOtherAreRefused) {
+  EXPECT_TRUE(refused(kTwoAbsorbers + "    - {from: 0.1, to: 1}\n", "waves.absorber.1.from", 10,
+                      "the absorbing zone [0.1, 1] overlaps waves.absorber.0 [0, 0.2]: absorbing zones must not overlap"));
+  // Zones that only touch leave no particle in both.
+  EXPECT_NO_THROW(load_case_from_string(kTwoAbsorbers + "    - {from: 0.2, to: 1}\n", "case.yaml", {}));
+}
+TEST(CaseWaves, AbsorberListZoneOverlappingTheGenerationZoneIsRefused) {
+  EXPECT_TRUE(refused(kMinimal + "waves:\n  maker: {type: relaxation, from: 0.3, to: 0.6, height: 0.02, period: 1, "
+                                 "depth: 0.5}\n  absorber:\n    - {from: 0.8, to: 1}\n    - {from: 0, to: 0.4}\n",
+                      "waves.absorber.1.from", 11, "the absorbing zone [0, 0.4] overlaps the generation zone [0.3, 0.6]"));
+}
+TEST(CaseWaves, PaddleInsideAnAbsorberIsRefused) {
+  EXPECT_TRUE(refused(kMinimal + "waves:\n  maker: {type: piston, x: 0.3, height: 0.02, period: 1, depth: 0.5}\n"
+                                 "  absorber:\n    - {from: 0.8, to: 1}\n    - {from: 0.1, to: 0.5}\n",
+                      "waves.absorber.1.from", 11,
+                      "the paddle at x = 0.3 lies inside the absorbing zone [0.1, 0.5]; the absorbing zone must lie "
+                      "ahead of the paddle (x > 0.3)"));
+  // The single map says the same about a zone over the paddle.
+  EXPECT_TRUE(refused(kMinimal + "waves:\n  maker: {type: piston, x: 0.3, height: 0.02, period: 1, depth: 0.5}\n"
+                                 "  absorber: {from: 0.2, to: 1}\n",
+                      "waves.absorber.from", 9, "the paddle at x = 0.3 lies inside the absorbing zone [0.2, 1]"));
+}
+TEST(CaseWaves, AbsorberEndIsLeftOrRight) {
+  EXPECT_TRUE(refused(kTwoAbsorbers + "    - {from: 0.8, to: 1, end: top}\n", "waves.absorber.1.end", 10,
+                      "unknown value 'top'; allowed: left, right"));
+  EXPECT_TRUE(refused(kMinimal + "waves:\n  absorber: {from: 0.8, to: 1, end: rihgt}\n", "waves.absorber.end", 8,
+                      "did you mean 'right'?"));
+}
+TEST(CaseWaves, AbsorberThatIsNeitherAMapNorAListOfMapsIsRefused) {
+  EXPECT_TRUE(refused(kMinimal + "waves:\n  absorber: 0.8\n", "waves.absorber", 8,
+                      "expected a map of keys or a list of maps, got '0.8'"));
+  EXPECT_TRUE(refused(kMinimal + "waves:\n  absorber: [0.8, 1]\n", "waves.absorber.0", 8,
+                      "expected a map of keys, got '0.8'"));
+  EXPECT_TRUE(refused(kTwoAbsorbers + "    - {from: 0.8, too: 1}\n", "waves.absorber.1.too", 10,
+                      "unknown key (did you mean 'to'?)"));
+}
 TEST(CaseReference, MissingReferenceFileIsRefused) {
   EXPECT_TRUE(refused(
       kMinimal + "reference:\n  - {name: r, quantity: front, file: /nonexistent/front.csv}\n",

@@ -136,9 +136,12 @@ TEST_F(FullCase, EverySectionReadsIntoTheTypedConfig) {
   EXPECT_EQ(c.moorings[1].segments, 30);
   EXPECT_TRUE(c.moorings[1].tension_only);
   EXPECT_EQ(c.joints[0].bodies, (std::vector<std::string>{"box", "wedge"}));
-  ASSERT_TRUE(c.waves.maker && c.waves.absorber);
+  ASSERT_TRUE(c.waves.maker);
+  ASSERT_EQ(c.waves.absorbers.size(), 1u);  // the single map
   EXPECT_EQ(c.waves.maker->type, "piston");
-  EXPECT_DOUBLE_EQ(c.waves.absorber->to, 8.0);
+  EXPECT_DOUBLE_EQ(c.waves.absorbers[0].to, 8.0);
+  EXPECT_EQ(c.waves.absorbers[0].key_path, "waves.absorber");
+  EXPECT_FALSE(c.waves.absorbers[0].end);
   EXPECT_EQ(c.coupling.scheme, "explicit");
   EXPECT_EQ(c.coupling.max_iterations, 5);
   EXPECT_EQ(c.gauges[1].name, "g2");
@@ -371,6 +374,66 @@ TEST(CaseOverrides, SetValueMeetsTheSameChecksAsTheFile) {
   EXPECT_TRUE(refused(kBody, "bodies.0.density", 0,
                       "must be > 0, got -1 (from --set bodies.0.density=-1)",
                       {"bodies.0.density=-1"}));
+}
+
+// ---- waves.absorber: one map, or a list of them ----
+
+const std::string kAbsorberList = kMinimal + R"(waves:
+  absorber:
+    - {type: relaxation, from: 0.0, to: 0.3}
+    - {from: 0.7, to: 1.0, end: right}
+)";  // the entries are lines 9 and 10
+
+TEST(CaseAbsorbers, AListReadsEveryZoneWithItsIndexedKeyPath) {
+  const LoadedCase loaded = load_case_from_string(kAbsorberList, "case.yaml", {});
+  const std::vector<AbsorberConfig>& a = loaded.config.waves.absorbers;
+  ASSERT_EQ(a.size(), 2u);
+  EXPECT_EQ(a[0].key_path, "waves.absorber.0");
+  EXPECT_DOUBLE_EQ(a[0].to, 0.3);
+  EXPECT_FALSE(a[0].end);  // absent: the nearer tank end, decided by the scene
+  EXPECT_EQ(a[1].key_path, "waves.absorber.1");
+  EXPECT_EQ(a[1].type, "relaxation");  // the default, as in the single map
+  EXPECT_DOUBLE_EQ(a[1].from, 0.7);
+  EXPECT_EQ(a[1].end, "right");
+  EXPECT_EQ(loaded.mark_of("waves.absorber.1.from").line, 10);
+  // The resolved case keeps the list, and reads back to the same zones.
+  const LoadedCase again = load_case_from_string(loaded.resolved_yaml, "resolved.yaml", {});
+  EXPECT_EQ(again.resolved_yaml, loaded.resolved_yaml);
+  ASSERT_EQ(again.config.waves.absorbers.size(), 2u);
+  EXPECT_EQ(again.config.waves.absorbers[1].end, "right");
+}
+TEST(CaseAbsorbers, TheSingleMapIsAListOfOneNamedWithoutAnIndex) {
+  const LoadedCase loaded =
+      load_case_from_string(kMinimal + "waves:\n  absorber: {from: 0.7, to: 1.0}\n", "case.yaml", {});
+  ASSERT_EQ(loaded.config.waves.absorbers.size(), 1u);
+  EXPECT_EQ(loaded.config.waves.absorbers[0].key_path, "waves.absorber");
+  // The resolved case writes it back as the map it was.
+  EXPECT_NE(loaded.resolved_yaml.find("absorber:\n    type: relaxation\n    from: 0.7"), std::string::npos)
+      << loaded.resolved_yaml;
+  // A case without absorber gains none: no `absorber: []` in case.yaml.
+  const LoadedCase none = load_case_from_string(kMinimal, "case.yaml", {});
+  EXPECT_TRUE(none.config.waves.absorbers.empty());
+  EXPECT_EQ(none.resolved_yaml.find("absorber"), std::string::npos) << none.resolved_yaml;
+}
+TEST(CaseAbsorbers, SetReachesEitherFormByItsOwnPath) {
+  // The single map by its keys, also created by them where the file has none, as before.
+  const CaseConfig made = load_case_from_string(kMinimal, "case.yaml", {"waves.absorber.from=0.6", "waves.absorber.to=1"}).config;
+  ASSERT_EQ(made.waves.absorbers.size(), 1u);
+  EXPECT_DOUBLE_EQ(made.waves.absorbers[0].from, 0.6);
+  // A list's entries by index; a whole list replaces either form.
+  const CaseConfig moved = load_case_from_string(kAbsorberList, "case.yaml", {"waves.absorber.1.from=0.8"}).config;
+  EXPECT_DOUBLE_EQ(moved.waves.absorbers[1].from, 0.8);
+  const CaseConfig listed = load_case_from_string(
+      kMinimal + "waves:\n  absorber: {from: 0.7, to: 1.0}\n", "case.yaml",
+      {"waves.absorber=[{from: 0, to: 0.2}, {from: 0.8, to: 1}]"}).config;
+  ASSERT_EQ(listed.waves.absorbers.size(), 2u);
+  EXPECT_EQ(listed.waves.absorbers[1].key_path, "waves.absorber.1");
+  EXPECT_TRUE(refused(kAbsorberList, "waves.absorber.from", 0, "expected a list index after 'waves.absorber'",
+                      {"waves.absorber.from=0.5"}));
+  EXPECT_TRUE(refused(kAbsorberList, "waves.absorber.2", 0, "index is past the end of 'waves.absorber', which has 2 entries",
+                      {"waves.absorber.2.from=0.5"}));
+  EXPECT_TRUE(refused(kMinimal, "waves.absorber.0", 0, "index is past the end of 'waves.absorber', which has 0 entries",
+                      {"waves.absorber.0.from=0.5"}));
 }
 
 }  // namespace

@@ -85,6 +85,29 @@ TEST(RelaxationZone, InletHasItsOuterEndAtFromAndOutletAtTo) {
   EXPECT_THROW(absorption_zone(8.0, 6.0, kSwl), std::invalid_argument);
 }
 
+TEST(RelaxationZone, AnAbsorberAtTheLeftEndHasItsOuterEndAtFrom) {
+  // A zone against the left wall absorbs waves running left: its weight must fall toward
+  // the wall (χ = 1 at `from`), the mirror image of the right-end absorber.
+  const RelaxationZone left = absorption_zone(-0.5, 1.0, kSwl, 0.0, FlumeEnd::left);
+  const RelaxationZone right = absorption_zone(6.0, 8.0, kSwl);
+  EXPECT_EQ(left.x_outer, -0.5);
+  EXPECT_EQ(left.coordinate(-0.5), 1.0);
+  EXPECT_EQ(left.coordinate(1.0), 0.0);
+  EXPECT_EQ(right.x_outer, 8.0);  // the default is the right end, as the one absorber always was
+  for (const double s : {0.0, 0.1, 0.37, 0.8, 1.0})  // χ at the same fraction of each zone from its wall
+    EXPECT_NEAR(left.coordinate(-0.5 + 1.5 * s), right.coordinate(8.0 - 2.0 * s), 1e-15) << s;
+  EXPECT_FALSE(left.wave);
+  EXPECT_TRUE(left.contains(-0.5) && left.contains(1.0) && !left.contains(1.01));
+  EXPECT_THROW(absorption_zone(1.0, -0.5, kSwl, 0.0, FlumeEnd::left), std::invalid_argument);
+  // At the wall the water is held still; at the inner edge it keeps its computed velocity.
+  ParticleSet ps;
+  const std::size_t wall = ps.add(Kind::fluid, Vec2(-0.5, 0.2)), inner = ps.add(Kind::fluid, Vec2(1.0, 0.2));
+  ps.velocity[wall] = ps.velocity[inner] = Vec2(0.3, -0.2);
+  apply_relaxation(ps, std::vector<RelaxationZone>{left}, 1.0, 1e-3);
+  EXPECT_EQ(ps.velocity[wall], Vec2::Zero());
+  EXPECT_EQ(ps.velocity[inner], Vec2(0.3, -0.2));
+}
+
 // ---- blending, eq. (40) ----
 
 TEST(Relaxation, LeavesParticlesOutsideTheZonesAndAllSolidsBitForBit) {
