@@ -67,13 +67,14 @@ void check_time(const TimeConfig& time, const CaseDocument& document) {
 }
 
 void check_fluid(const FluidConfig& fluid, const CaseDocument& document) {
-  // boomeramg exists only in a build with hypre, and only with bicgstab: said here, at the
-  // key, rather than when the run sets up its solver.
-  if (fluid.solver.preconditioner == "boomeramg") {
-    const std::string why = PressureSolver::unavailable(
-        {fluid.solver.method, fluid.solver.preconditioner, fluid.solver.tolerance, fluid.solver.max_iterations});
-    if (!why.empty()) throw document.error_at("fluid.solver.preconditioner", why);
-  }
+  // Every pair through the decision the run makes (scene.cpp, fluid_parameters): what it
+  // remaps (cg + ilu0 → jacobi) is solved so; what it cannot solve (cg + ilu, cg +
+  // boomeramg, boomeramg without hypre) is said here, at the key, before a run writes
+  // anything, rather than when the run sets up its solver.
+  const SolverConfig& solver = fluid.solver;
+  const PressureSolverSettings written{solver.method, solver.preconditioner, solver.tolerance, solver.max_iterations};
+  if (const std::string why = PressureSolver::unavailable(PressureSolver::effective(written)); !why.empty())
+    throw document.error_at("fluid.solver.preconditioner", why);
   for (const FluidBlock& block : fluid.blocks) {
     if (block.shape == FluidBlock::Shape::polygon) {
       require_polygon(block.polygon, join_path(block.key_path, "polygon"), document);

@@ -493,8 +493,15 @@ Scene build_scene(const LoadedCase& loaded) {
                  format_count("dummy particles", ps.count(Kind::dummy) + ps.count(Kind::body_dummy)));
   said.push_back(std::string("viscous term: ") + (c.fluid.viscosity > 0.0 ? "on" : "off (viscosity = 0)"));
   said.push_back(std::string("particle shifting: ") + (c.fluid.shifting > 0.0 ? "on" : "off"));
-  said.push_back("PPE solver: " + scene.fluid.solver.method +
-                 (scene.fluid.solver.method == "umfpack" ? std::string() : " + " + scene.fluid.solver.preconditioner));
+  // The solver the run uses (PressureSolver::effective), and what the case wrote when it differs.
+  const PressureSolverSettings& solver = scene.fluid.solver;
+  const std::string& written = c.fluid.solver.preconditioner;
+  said.push_back("PPE solver: " + solver.method +
+                 (solver.method == "umfpack" ? std::string() : " + " + solver.preconditioner) +
+                 (solver.method != "umfpack" && solver.preconditioner != written
+                      ? " (preconditioner: " + written + " as written; " + solver.method + " takes " +
+                            solver.preconditioner + " in its place)"
+                      : std::string()));
 
   // The domain: everything built, with a margin of a tenth of its size; fluid leaving it is lost.
   const Vec2 margin = 0.1 * (hi - lo) + Vec2::Constant(4.0 * dx);

@@ -25,6 +25,27 @@ TEST(CaseSolver, BoomeramgIsRefusedWhereThisBuildCannotProvideIt) {
                       7, "not available with cg"));
 }
 
+TEST(CaseSolver, EveryPairTheRunCannotSolveIsRefusedAtThePreconditionerAndNoOther) {
+  // The run solves with PressureSolver::effective of the pair as written; check_case asks
+  // unavailable() of that same pair, so a case that loads is a case whose solver the run
+  // can set up. Both keys are written on line 7.
+  const auto pair = [](const std::string& method, const std::string& preconditioner) {
+    return kMinimal + "  solver: {method: " + method + ", preconditioner: " + preconditioner + "}\n";
+  };
+  for (const char* p : {"ilu0", "jacobi", "ilu", "none"})
+    EXPECT_NO_THROW(load_case_from_string(pair("bicgstab", p), "case.yaml", {})) << "bicgstab + " << p;
+  for (const char* p : {"ilu0", "jacobi", "ilu", "none", "boomeramg"})  // a direct solver has none
+    EXPECT_NO_THROW(load_case_from_string(pair("umfpack", p), "case.yaml", {})) << "umfpack + " << p;
+  for (const char* p : {"ilu0", "jacobi", "none"})  // ilu0, the default, is remapped to jacobi
+    EXPECT_NO_THROW(load_case_from_string(pair("cg", p), "case.yaml", {})) << "cg + " << p;
+  EXPECT_EQ(load_case_from_string(pair("cg", "ilu0"), "case.yaml", {}).config.fluid.solver.preconditioner, "ilu0");
+  EXPECT_TRUE(refused(pair("cg", "ilu"), "fluid.solver.preconditioner", 7,
+                      "preconditioner 'ilu' is not available with cg (jacobi | none)"));
+  // A method changed by --set is refused at the preconditioner the file wrote.
+  EXPECT_TRUE(refused(pair("bicgstab", "ilu"), "fluid.solver.preconditioner", 7, "not available with cg",
+                      {"fluid.solver.method=cg"}));
+}
+
 // ---- geometry ----
 
 TEST(CaseGeometry, InvertedBoxIsRefused) {

@@ -28,7 +28,7 @@ fluid:
   kernel: cubic_spline
   h_over_dx: 1.5
   shifting: 0.0
-  solver: {method: cg, preconditioner: ilu, tolerance: 1.0e-7}
+  solver: {method: cg, preconditioner: jacobi, tolerance: 1.0e-7}
   blocks:
     - box: {min: [0.0, 0.0], max: [8.0, 0.4]}
       surface: {amplitude: 0.02, wavenumber: 6.2832}
@@ -108,7 +108,7 @@ TEST_F(FullCase, EverySectionReadsIntoTheTypedConfig) {
   EXPECT_EQ(c.fluid.still_water_level, 0.4);
   EXPECT_EQ(c.fluid.kernel, "cubic_spline");
   EXPECT_EQ(c.fluid.solver.method, "cg");
-  EXPECT_EQ(c.fluid.solver.preconditioner, "ilu");
+  EXPECT_EQ(c.fluid.solver.preconditioner, "jacobi");
   ASSERT_EQ(c.fluid.blocks.size(), 2u);
   EXPECT_EQ(c.fluid.blocks[0].shape, FluidBlock::Shape::box);
   EXPECT_EQ(c.fluid.blocks[0].max, Vec2(8.0, 0.4));
