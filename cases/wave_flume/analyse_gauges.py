@@ -97,7 +97,7 @@ def main():
         t1 = t[-1] if x_abs is None else ramp + (2 * x_abs - x_maker - x) / cg
         sel = (t >= t0) & (t <= t1)
         ts, eta = t[sel], data[sel, j + 1]
-        counted = a.min_wavelengths <= n_L <= a.max_wavelengths
+        counted = a.min_wavelengths - 0.02 <= n_L <= a.max_wavelengths + 0.02  # gauge x given to 1 cm
         if len(ts) < 10:
             print(f"{name} (x = {x} m, {n_L:.2f} L): window {t0:.2f}-{t1:.2f} s is empty")
             ok = ok and not counted
