@@ -136,6 +136,9 @@ struct WaveMakerConfig {
   double ramp = 0.0;
   double hinge_depth = 0.0;
   double from = 0.0, to = 0.0;
+  /// Relaxation inlet: add the depth-uniform current −Q/d, Q = a²ω/(2 tanh kd), to the
+  /// target velocity, so that the zone drives zero net mass flux (method.md eq. 40b).
+  bool return_current = true;
 };
 
 struct AbsorberConfig {

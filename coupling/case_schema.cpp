@@ -276,6 +276,8 @@ MapSpec wave_maker_keys() {
           .range(non_negative),
       field("from", &W::from, "m", "relaxation: x where the zone starts").range(coordinate),
       field("to", &W::to, "m", "relaxation: x where the zone ends").range(coordinate),
+      field("return_current", &W::return_current, "",
+            "relaxation: target carries the current -Q/d that cancels the waves' mass transport"),
   }};
 }
 

@@ -424,12 +424,16 @@ Scene build_scene(const LoadedCase& loaded) {
         << brief(top) << "; " << v.diagnosis;
     } else {
       scene.relaxation_zones.push_back(generation_zone(m->from, m->to, wave, m->ramp, still_water_level));
+      scene.relaxation_zones.back().return_current = m->return_current;
       const WaveValidity v = wave.validity();
       warn_about_wave(wave, v, *m, dx, scene);
       d << " zone x in [" << brief(m->from) << ", " << brief(m->to) << "] m (" << m->theory
         << "): H = " << brief(m->height) << " m, T = " << brief(m->period) << " s, d = "
         << brief(m->depth) << " m, L = " << brief(wave.wavelength()) << " m, ramp "
-        << brief(m->ramp) << " s; " << v.diagnosis;
+        << brief(m->ramp) << " s; "
+        << (m->return_current ? "return current " + brief(-wave.mass_transport() / m->depth) + " m/s; "
+                              : std::string("no return current; "))
+        << v.diagnosis;
       if (m->to - m->from < wave.wavelength())
         scene.warnings.push_back("waves.maker: the generation zone is " + brief((m->to - m->from) / wave.wavelength()) +
                                  " wavelengths long; one or more is usual (Jacobsen et al. 2012)");

@@ -29,7 +29,9 @@ Vec2 RelaxationZone::target_velocity(const Vec2& position, double t) const {
   if (!wave) return Vec2::Zero();
   const double r = half_cosine_ramp(t, ramp).value;
   const double z = std::min(position.y(), still_water_level + wave->elevation(position.x(), t, r)) - still_water_level;
-  return wave->velocity(position.x(), z, t, r);
+  Vec2 u = wave->velocity(position.x(), z, t, r);
+  if (return_current) u.x() -= r * r * wave->mass_transport() / wave->depth();  // eq. (40b)
+  return u;
 }
 
 RelaxationZone generation_zone(double from, double to, const RegularWave& wave, double ramp,

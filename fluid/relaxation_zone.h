@@ -43,6 +43,9 @@ struct RelaxationZone {
   /// do (the relaxation per unit time then grows as Δt shrinks). τ > 0: blend with α^{Δt/τ},
   /// the same net relaxation over any interval however it is cut into steps.
   double time_scale = 0.0;
+  /// Eq. (40b): the target carries the depth-uniform current −Q/d that cancels the target
+  /// wave's mass transport Q, as the waves of a closed flume do.
+  bool return_current = true;
 
   bool contains(double x) const;
   /// χ ∈ [0, 1] of eq. (39) for x inside the zone (clamped outside).

@@ -128,6 +128,11 @@ double RegularWave::dynamic_pressure(double x, double z, double t, double densit
   return p;
 }
 
+double RegularWave::mass_transport() const {
+  const double a = amplitude();
+  return a * a * omega_ / (2.0 * std::tanh(k_ * depth_));
+}
+
 WaveValidity RegularWave::validity() const {
   WaveValidity v;
   const double L = wavelength(), kd = k_ * depth_;

@@ -82,6 +82,10 @@ class RegularWave {
   /// (33c); the total pressure is −ρgz + this.
   double dynamic_pressure(double x, double z, double t, double density, double ramp = 1.0) const;
 
+  /// Q = a²ω / (2 tanh kd): the volume flux per unit width of the Stokes drift (leading
+  /// order in ka, the same for both theories), eq. (40b).
+  double mass_transport() const;
+
   /// Breaking and order-of-theory checks of eq. (34).
   WaveValidity validity() const;
 

@@ -148,7 +148,8 @@ TEST(Relaxation, OuterEndTakesTheTargetAndTheInnerEdgeKeepsTheComputedVelocity) 
   const std::vector<RelaxationZone> zones = flume_zones();
   apply_relaxation(ps, zones, t, 1e-3);
   // w = 0 → 0·u + 1·target, w = 1 → 1·u + 0·target: exact in floating point.
-  EXPECT_EQ(ps.velocity[outer_in], ren2015_wave().velocity(0.0, y - kSwl, t, 1.0));
+  const Vec2 current(ren2015_wave().mass_transport() / ren2015_wave().depth(), 0.0);  // eq. (40b)
+  EXPECT_EQ(ps.velocity[outer_in], ren2015_wave().velocity(0.0, y - kSwl, t, 1.0) - current);
   EXPECT_EQ(ps.velocity[inner_in], Vec2(0.3, -0.2));
   EXPECT_EQ(ps.velocity[outer_out], Vec2::Zero());
 }
@@ -157,13 +158,15 @@ TEST(Relaxation, GenerationTargetFollowsTheRampAndStopsAtTheTargetSurface) {
   const RelaxationZone z = flume_zones()[0];
   const RegularWave& w = ren2015_wave();
   // During the ramp (T_r = 2 s) the target is the wave scaled by r, r² (eq. 38).
+  // The return current −Q/d of eq. (40b) ramps with the wave's mass transport, as r².
   const double t = 0.8, r = half_cosine_ramp(t, 2.0).value;
-  EXPECT_EQ(z.target_velocity(Vec2(0.3, 0.2), t), w.velocity(0.3, 0.2 - kSwl, t, r));
+  const Vec2 current(w.mass_transport() / w.depth(), 0.0);
+  EXPECT_EQ(z.target_velocity(Vec2(0.3, 0.2), t), w.velocity(0.3, 0.2 - kSwl, t, r) - r * r * current);
   EXPECT_EQ(z.target_velocity(Vec2(0.3, 0.2), -0.1), Vec2::Zero());  // nothing before t = 0
   EXPECT_EQ(z.target_surface(0.3, t), kSwl + w.elevation(0.3, t, r));
   // Above the target surface the target is the surface velocity, not the continuation.
   const double t2 = 4.0, eta = w.elevation(0.3, t2);
-  EXPECT_EQ(z.target_velocity(Vec2(0.3, kSwl + eta + 0.05), t2), w.velocity(0.3, eta, t2));
+  EXPECT_EQ(z.target_velocity(Vec2(0.3, kSwl + eta + 0.05), t2), w.velocity(0.3, eta, t2) - current);
   // The still-water target is zero everywhere and its surface is the still-water level.
   const RelaxationZone out = flume_zones()[1];
   EXPECT_EQ(out.target_velocity(Vec2(7.0, 0.1), t2), Vec2::Zero());
@@ -241,6 +244,34 @@ TEST(Relaxation, ReportsTheFluidParticlesAboveTheTargetSurface) {
   ps.add(Kind::fluid, Vec2(3.0, kSwl + 0.2));           // above water, but outside every zone
   const std::size_t out = ps.add(Kind::fluid, Vec2(7.0, kSwl + 0.01));  // above still water in the outlet
   EXPECT_EQ(above_target_surface(ps, zones, t), (std::vector<std::size_t>{above, out}));
+}
+
+TEST(RelaxationZone, TheInletTargetCarriesNoNetMassFluxOverAPeriod) {
+  // The Eulerian wave velocity carries Q = a²ω/(2 tanh kd) per unit width between trough and
+  // crest (the Stokes drift); a closed flume cannot, and an inlet driving it pumps water into
+  // the domain (+1.5-2.5 cm of mean level in 16 s of the relaxation flume, validation.md).
+  // With the return current −Q/d the period-mean of ∫ u dz from the bed to the target surface
+  // vanishes up to the next order in ka: bound 5 % of Q (ka = 0.16 here).
+  const RegularWave& wave = ren2015_wave();
+  const double T = wave.period(), d = wave.depth();
+  const auto mean_flux = [&](bool return_current) {
+    RelaxationZone zone = generation_zone(0.0, 1.5, wave, 0.0, kSwl);
+    zone.return_current = return_current;
+    const int nt = 400, nz = 800;
+    double flux = 0.0;
+    for (int it = 0; it < nt; ++it) {
+      const double t = 10.0 * T + (it + 0.5) * T / nt, top = zone.target_surface(0.7, t);
+      for (int iz = 0; iz < nz; ++iz) {
+        const double y = (iz + 0.5) * top / nz;
+        flux += zone.target_velocity(Vec2(0.7, y), t).x() * top / nz;
+      }
+    }
+    return flux / nt;
+  };
+  const double Q = wave.mass_transport();
+  EXPECT_NEAR(Q, 0.05 * 0.05 * wave.angular_frequency() / (2.0 * std::tanh(wave.wavenumber() * d)), 1e-15);
+  EXPECT_NEAR(mean_flux(false), Q, 0.05 * Q);
+  EXPECT_NEAR(mean_flux(true), 0.0, 0.05 * Q);
 }
 
 }  // namespace
