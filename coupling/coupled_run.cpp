@@ -190,6 +190,10 @@ RunOutcome run_case(const LoadedCase& loaded, Scene scene, const RunOptions& opt
     if (!step_failed.empty()) why << "the step failed: " << step_failed;
     else if (!r.finite) why << "non-finite fluid velocity, position or pressure";
     else if (!coupled.instability.empty()) why << coupled.instability;
+    else if (!r.solve.converged && r.solve.factorization_failed)
+      why << "the PPE matrix could not be factored (a zero pivot: singular or not finite) by any solver, "
+             "fallbacks included (relative residual of the initial guess "
+          << r.solve.residual << ")";
     else if (!r.solve.converged)
       why << "PPE did not converge (" << r.solve.iterations << " iterations, relative residual " << r.solve.residual << ")";
     else if (run.max_speed * dt > h)

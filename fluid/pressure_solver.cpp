@@ -25,7 +25,10 @@ SolveReport WarmStartedIterativeSolver::solve_factored(const SparseMatrixR& a, c
   if (x.allFinite() && r.residual <= tolerance_) { r.converged = true; return r; }
   if (pending_) {
     pending_ = false;
-    if (!set_up(a)) return r;
+    if (!set_up(a)) {
+      r.factorization_failed = true;
+      return r;
+    }
   }
   r.iterations = iterate(a, b, x);
   r.residual = relative_residual(a, b, x);

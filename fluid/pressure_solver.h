@@ -12,10 +12,16 @@ namespace isphbs {
 
 using SparseMatrixR = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
 
+/// ‖b − Ax‖/‖b‖ (‖b − Ax‖ when b = 0).
+double relative_residual(const SparseMatrixR& a, const Eigen::VectorXd& b, const Eigen::VectorXd& x);
+
 struct SolveReport {
   int iterations = 0;
   double residual = 0.0;  ///< relative, ‖b − Ax‖/‖b‖
   bool converged = false;
+  /// The preconditioner or LU factorisation failed (a zero pivot: a singular or
+  /// non-finite matrix); `residual` is then that of the initial guess.
+  bool factorization_failed = false;
 };
 
 class PressureSolver {
@@ -23,7 +29,12 @@ class PressureSolver {
   virtual ~PressureSolver() = default;
   /// Solves A x = b; x holds the initial guess on entry.
   SolveReport solve(const SparseMatrixR& a, const Eigen::VectorXd& b, Eigen::VectorXd& x) {
-    if (!factor(a)) return SolveReport{};
+    if (!factor(a)) {
+      SolveReport r;
+      r.residual = b.size() ? relative_residual(a, b, x) : 0.0;
+      r.factorization_failed = true;
+      return r;
+    }
     return solve_factored(a, b, x);
   }
   /// Solves A x = b for the matrix of the last solve() — its preconditioner or LU factors
@@ -53,8 +64,6 @@ class PressureSolver {
   virtual double set_tolerance(double tolerance) = 0;
 };
 
-/// ‖b − Ax‖/‖b‖ (‖b − Ax‖ when b = 0).
-double relative_residual(const SparseMatrixR& a, const Eigen::VectorXd& b, const Eigen::VectorXd& x);
 
 /// An iterative solver whose set-up (preconditioner, AMG hierarchy) is made lazily, at the
 /// first solve whose warm start is not already converged — a tank at rest costs one

@@ -456,6 +456,25 @@ TEST(Ppe, IterativeSolversReuseTheirSetUpAndSkipAConvergedWarmStart) {
   }
 }
 
+TEST(Ppe, ASingularMatrixIsReportedAsAFailedFactorisationNotAsAZeroResidual) {
+  // A row of zeros (a particle coupled to nothing) has no pivot: ILU(0) and UMFPACK cannot
+  // factor it. The report must say so and carry the guess's true residual — a run's
+  // blow-up message read "0 iterations, relative residual 0" for this.
+  std::vector<Eigen::Triplet<double>> t{{0, 0, 2.0}, {0, 1, -1.0}, {1, 0, -1.0}, {1, 1, 2.0}};
+  SparseMatrixR a(3, 3);
+  a.setFromTriplets(t.begin(), t.end());
+  const Eigen::VectorXd b = Eigen::VectorXd::Ones(3);
+  for (const auto& [method, pre] : std::vector<std::pair<std::string, std::string>>{{"bicgstab", "ilu0"}, {"umfpack", "none"}}) {
+    SCOPED_TRACE(method + "/" + pre);
+    auto solver = PressureSolver::create({method, pre, 1e-8, 100});
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(3);
+    const SolveReport r = solver->solve(a, b, x);
+    EXPECT_FALSE(r.converged);
+    EXPECT_TRUE(r.factorization_failed);
+    EXPECT_DOUBLE_EQ(r.residual, 1.0);  // ‖b − A·0‖/‖b‖
+  }
+}
+
 TEST(Ppe, UnavailableSolversAreNamedAndRefused) {
   EXPECT_EQ(PressureSolver::unavailable({"bicgstab", "ilu0", 1e-8, 10}), "");
   EXPECT_NE(PressureSolver::unavailable({"cg", "ilu0", 1e-8, 10}), "");
