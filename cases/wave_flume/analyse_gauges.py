@@ -74,7 +74,11 @@ def main():
     H, T, d = float(maker["height"]), float(maker["period"]), float(maker["depth"])
     ramp = float(maker.get("ramp", 0.0))
     x_maker = float(maker["to"]) if maker["type"] == "relaxation" else float(maker.get("x", 0.0))
-    x_abs = float(absorber["from"]) if absorber else None
+    # The absorber the waves run into: the nearest zone downstream of the maker (the
+    # absorber may be one map or a list of zones, one of them perhaps behind the maker).
+    zones = absorber if isinstance(absorber, list) else ([absorber] if absorber else [])
+    ahead = [float(z["from"]) for z in zones if float(z["from"]) >= x_maker]
+    x_abs = min(ahead) if ahead else None
     gauge_x = {g["name"]: float(g["x"]) for g in case.get("gauges", [])}
 
     with open(f"{a.run}/gauges.csv") as f:
