@@ -36,6 +36,19 @@ class TempDir {
   fs::path path_;
 };
 
+// A tank x in [-0.5, 3] m, 0.8 m tall, 0.4 m of water at dx = 0.04 (lines 1-9): scenes
+// with waves or bodies appended from line 10.
+inline const std::string kTank = R"(name: t
+time: {end: 1.0}
+fluid:
+  dx: 0.04
+  blocks:
+    - box: {min: [-0.5, 0.0], max: [3.0, 0.4]}
+walls:
+  - polyline: [[-0.5, 0.8], [-0.5, 0.0], [3.0, 0.0], [3.0, 0.8]]
+coupling: {scheme: explicit}
+)";
+
 // Lines 1-6; tests append sections from line 7 on.
 inline const std::string kMinimal = R"(name: t
 time: {end: 1.0}

@@ -18,21 +18,13 @@
 #include "coupling/coupled_run.h"
 #include "coupling/csv_table.h"
 #include "coupling/scene.h"
+#include "tests/coupling/case_test_support.h"
 
 namespace isphbs {
 namespace {
 
-// A 3 m by 0.8 m tank, 0.4 m of water; lines 1-9, bodies or waves appended from line 10.
-const std::string kTank = R"(name: t
-time: {end: 1.0}
-fluid:
-  dx: 0.04
-  blocks:
-    - box: {min: [-0.5, 0.0], max: [3.0, 0.4]}
-walls:
-  - polyline: [[-0.5, 0.8], [-0.5, 0.0], [3.0, 0.0], [3.0, 0.8]]
-coupling: {scheme: explicit}
-)";
+// The case_test tank (lines 1-9), waves or bodies appended from line 10.
+const std::string& kTank = case_test::kTank;
 
 const std::string kFloatingBox = kTank + R"(bodies:
   - {name: box, shape: {box: {width: 0.3, height: 0.2}}, density: 500, position: [1.5, 0.4]}

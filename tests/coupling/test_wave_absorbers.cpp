@@ -15,22 +15,14 @@
 #include "coupling/case_reader.h"
 #include "coupling/coupled_run.h"
 #include "coupling/scene.h"
+#include "tests/coupling/case_test_support.h"
 #include "coupling/wave_absorbers.h"
 
 namespace isphbs {
 namespace {
 
-// A 3.5 m by 0.8 m tank, x in [-0.5, 3], 0.4 m of water; waves appended from line 10.
-const std::string kTank = R"(name: t
-time: {end: 1.0}
-fluid:
-  dx: 0.04
-  blocks:
-    - box: {min: [-0.5, 0.0], max: [3.0, 0.4]}
-walls:
-  - polyline: [[-0.5, 0.8], [-0.5, 0.0], [3.0, 0.0], [3.0, 0.8]]
-coupling: {scheme: explicit}
-)";
+// The case_test tank (lines 1-9), waves or bodies appended from line 10.
+const std::string& kTank = case_test::kTank;
 
 Scene scene_of(const std::string& yaml) { return build_scene(load_case_from_string(yaml, "case.yaml", {})); }
 
