@@ -5,6 +5,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 
 namespace isphbs {
 
@@ -41,6 +42,12 @@ std::string format_number(double value) {
   const auto [ptr, ec] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
   (void)ec;  // 32 characters always hold the shortest round-trip form of a double
   return std::string(buffer.data(), ptr);
+}
+
+std::string brief(double value) {
+  std::array<char, 32> buffer{};
+  std::snprintf(buffer.data(), buffer.size(), "%.4g", value);
+  return buffer.data();
 }
 
 }  // namespace isphbs

@@ -22,4 +22,8 @@ std::optional<bool> parse_bool(std::string_view text);
 /// The shortest text that reads back as exactly `value`.
 std::string format_number(double value);
 
+/// Four significant digits ("%.4g"): what scene descriptions and warnings print, where a
+/// round-trip form would bury the figure in digits.
+std::string brief(double value);
+
 }  // namespace isphbs

@@ -37,21 +37,24 @@ BodyLoad viscous_load(const ParticleSet& ps, std::span<const Vec2> traction, int
 
 double surface_elevation(const ParticleSet& ps, double x, const FluidParameters& fluid, double still_level) {
   const double support = fluid.kernel.support(), v = fluid.volume();
-  std::vector<Vec2> strip;
+  std::vector<Vec2> strip, solids;
   double top = -std::numeric_limits<double>::infinity(), bottom = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < ps.size(); ++i)
-    if (is_fluid(ps.kind[i]) && std::abs(ps.position[i].x() - x) < support) {
-      strip.push_back(ps.position[i]);
-      top = std::max(top, ps.position[i].y());
-      bottom = std::min(bottom, ps.position[i].y());
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (std::abs(ps.position[i].x() - x) >= support) continue;
+    if (is_solid(ps.kind[i])) {
+      solids.push_back(ps.position[i]);
+      continue;
     }
+    strip.push_back(ps.position[i]);
+    top = std::max(top, ps.position[i].y());
+    bottom = std::min(bottom, ps.position[i].y());
+  }
   if (strip.empty()) return std::numeric_limits<double>::quiet_NaN();
   // Beside a wall the fluid alone fills only part of the kernel: the wall and dummy
   // particles below the highest fluid particle complete it (those above are the dry wall,
   // which must not read as water).
-  for (std::size_t i = 0; i < ps.size(); ++i)
-    if (is_solid(ps.kind[i]) && std::abs(ps.position[i].x() - x) < support && ps.position[i].y() <= top)
-      strip.push_back(ps.position[i]);
+  for (const Vec2& p : solids)
+    if (p.y() <= top) strip.push_back(p);
   const double half = 0.5 * fluid.lattice_kernel_sum();
   const auto excess = [&](double y) {
     double sigma = 0.0;

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <functional>
 #include <numbers>
 #include <optional>
@@ -11,6 +10,7 @@
 #include "bodies/mass_properties.h"
 #include "bodies/registry.h"
 #include "coupling/body_outline.h"
+#include "coupling/case_scalar.h"
 #include "coupling/wave_absorbers.h"
 #include "fluid/pressure_solver.h"
 #include "fluid/fluid_fill.h"
@@ -41,14 +41,6 @@ bool outlines_overlap(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
       if (d1 * d2 < 0 && d3 * d4 < 0) return true;
     }
   return false;
-}
-
-
-/// Four significant digits: descriptions and messages, not data.
-std::string brief(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
 }
 
 /// A model's std::invalid_argument starts with the key path; the CaseError names it anyway.

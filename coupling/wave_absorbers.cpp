@@ -1,21 +1,14 @@
 #include "coupling/wave_absorbers.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <sstream>
 
+#include "coupling/case_scalar.h"
 #include "coupling/scene.h"
 #include "fluid/wave_theory.h"
 
 namespace isphbs {
 namespace {
-
-/// Four significant digits, as the rest of the scene's descriptions (scene.cpp).
-std::string brief(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
-}
 
 const char* name_of(FlumeEnd end) { return end == FlumeEnd::left ? "left" : "right"; }
 

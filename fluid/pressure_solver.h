@@ -64,7 +64,6 @@ class PressureSolver {
   virtual double set_tolerance(double tolerance) = 0;
 };
 
-
 /// An iterative solver whose set-up (preconditioner, AMG hierarchy) is made lazily, at the
 /// first solve whose warm start is not already converged — a tank at rest costs one
 /// residual, not a factorisation — and reused by resolve(). A solve is judged on the true
@@ -78,7 +77,8 @@ class WarmStartedIterativeSolver : public PressureSolver {
   double tolerance() const { return tolerance_; }
 
  private:
-  /// Builds the set-up for A; false when it fails (the solve then reports not converged).
+  /// Builds the set-up for A; false when it fails (the solve then reports not converged and
+  /// factorization_failed).
   virtual bool set_up(const SparseMatrixR& a) = 0;
   /// Iterates from the guess in x towards tolerance(); returns the iterations taken.
   virtual int iterate(const SparseMatrixR& a, const Eigen::VectorXd& b, Eigen::VectorXd& x) = 0;
