@@ -2,9 +2,12 @@
 // What the case-reader tests share: small valid cases to break, a temporary directory for
 // file-related cases, and the assertion that a case is refused at a given key and line.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <random>
 #include <string>
 #include <vector>
@@ -35,6 +38,24 @@ class TempDir {
  private:
   fs::path path_;
 };
+
+/// What the isphbs binary did: its exit code (−1 when it did not exit) and its output.
+struct CliResult {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+/// Runs `isphbs ARGS` (the build's binary), its stdout and stderr captured in files in `dir`.
+inline CliResult run_isphbs(const std::string& args, const fs::path& dir) {
+  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
+  const std::string cmd = std::string(ISPHBS_BINARY) + " " + args + " > " + out.string() + " 2> " + err.string();
+  const int status = std::system(cmd.c_str());
+  const auto text_of = [](const fs::path& file) {
+    std::ifstream in(file);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  };
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text_of(out), text_of(err)};
+}
 
 // A tank x in [-0.5, 3] m, 0.8 m tall, 0.4 m of water at dx = 0.04 (lines 1-9): scenes
 // with waves or bodies appended from line 10.

@@ -3,16 +3,16 @@
 // thing it does — extending a finished run. The bit-for-bit continuation of killed runs is
 // tests/regression/test_restart.cpp.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
+
+#include "tests/coupling/case_test_support.h"
 
 namespace isphbs {
 namespace {
@@ -34,10 +34,7 @@ output:
   checkpoint_interval: 0.01
 )";
 
-struct Result {
-  int exit_code = -1;
-  std::string err;  ///< stderr
-};
+using Result = case_test::CliResult;
 
 class RestartCliTest : public ::testing::Test {
  protected:
@@ -54,18 +51,7 @@ class RestartCliTest : public ::testing::Test {
     return dir_ / name;
   }
 
-  Result isphbs(const std::string& args) const {
-    const fs::path err = dir_ / "stderr.txt";
-    const std::string cmd = std::string(ISPHBS_BINARY) + " " + args + " --threads 1 2> " + err.string();
-    const int status = std::system(cmd.c_str());
-    Result r;
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    std::ifstream in(err);
-    std::stringstream text;
-    text << in.rdbuf();
-    r.err = text.str();
-    return r;
-  }
+  Result isphbs(const std::string& args) const { return case_test::run_isphbs(args + " --threads 1", dir_); }
 
   /// A finished run of `case_text` in dir_/name, with its checkpoint at the end.
   fs::path finished_run(const std::string& name, const std::string& case_text, const std::string& set = "") const {

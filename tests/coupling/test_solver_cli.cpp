@@ -2,14 +2,11 @@
 // the run cannot solve at fluid.solver.preconditioner, with the file's line, exit code 2 and
 // nothing written; a pair the run remaps is accepted and `check` prints what it solves with.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <string>
+
+#include "tests/coupling/case_test_support.h"
 
 namespace isphbs {
 namespace {
@@ -28,38 +25,15 @@ walls:
   - polyline: [[0.0, 0.6], [0.0, 0.0], [1.0, 0.0], [1.0, 0.6]]
 )";
 
-struct Result {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-std::string text_of(const fs::path& file) {
-  std::ifstream in(file);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using Result = case_test::CliResult;
 
 class SolverCli : public ::testing::Test {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("isphbs_solver_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
+  fs::path write_case(const std::string& text) const { return scratch_.write("case.yaml", text); }
+  Result isphbs(const std::string& args) const { return case_test::run_isphbs(args, dir_); }
 
-  fs::path write_case(const std::string& text) const {
-    std::ofstream(dir_ / "case.yaml") << text;
-    return dir_ / "case.yaml";
-  }
-  Result isphbs(const std::string& args) const {
-    const std::string cmd = std::string(ISPHBS_BINARY) + " " + args + " > " + (dir_ / "stdout.txt").string() +
-                            " 2> " + (dir_ / "stderr.txt").string();
-    const int status = std::system(cmd.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text_of(dir_ / "stdout.txt"), text_of(dir_ / "stderr.txt")};
-  }
-
-  fs::path dir_;
+  case_test::TempDir scratch_;
+  const fs::path& dir_ = scratch_.path();
 };
 
 TEST_F(SolverCli, RunOfAPairTheSolverCannotTakeExitsWith2AtTheKeyAndWritesNothing) {
