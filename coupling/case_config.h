@@ -51,6 +51,7 @@ struct FluidConfig {
   double free_surface_offset = 0.5;     ///< in dx: where P = 0 beyond a surface particle
   std::string laplacian = "corrected";  ///< corrected | shao_lo
   double shifting = 2.0;
+  double shifting_wall_offset = 0.0;   ///< in dx: where the shift counts a wall's matter (method.md 6b)
   double density_relaxation = 0.0;
   double pressure_floor = 0.0;          ///< tension cut-off, Pa
   double wall_row_quality = 0.2;        ///< q below which a wall row is extrapolated (method.md 16b–16c)

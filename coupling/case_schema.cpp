@@ -101,6 +101,9 @@ MapSpec fluid_keys() {
           .choices({"corrected", "shao_lo"}),
       field("shifting", &F::shifting, "-", "particle shifting coefficient; 0 disables")
           .range(non_negative),
+      field("shifting_wall_offset", &F::shifting_wall_offset, "dx",
+            "how far behind wall and dummy particles, along the wall normal, the shift counts their matter (method 6b)")
+          .range(between(0.0, 1.0)),
       field("density_relaxation", &F::density_relaxation, "-",
             "alpha of the mixed PPE source; 0 = pure divergence-free")
           .range(between(0.0, 1.0)),

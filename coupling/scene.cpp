@@ -219,6 +219,7 @@ FluidParameters fluid_parameters(const CaseConfig& c) {
   p.free_surface_offset = c.fluid.free_surface_offset;
   p.laplacian_correction = c.fluid.laplacian == "corrected";
   p.shifting = c.fluid.shifting;
+  p.shifting_wall_offset = c.fluid.shifting_wall_offset;
   p.density_relaxation = c.fluid.density_relaxation;
   p.pressure_floor = c.fluid.pressure_floor;
   p.wall_row_quality = c.fluid.wall_row_quality;

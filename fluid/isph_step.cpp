@@ -5,6 +5,7 @@
 #include <cmath>
 #include <type_traits>
 
+#include "fluid/particle_shifting.h"
 #include "fluid/sph_operators.h"
 #include "fluid/wall_traction.h"
 
@@ -29,8 +30,6 @@ constexpr double fallback_tolerance = 1.0e-12;
 constexpr int fallback_iterations = 1000;
 constexpr double direct_accuracy = 1.0e-10;
 
-/// Lind et al. (2012) anti-clustering term of the shifting concentration gradient.
-constexpr double shifting_r = 0.2;
 /// Largest shift per step, as a fraction of dx: shifting repairs the distribution, it must
 /// never be what moves the fluid.
 constexpr double max_shift_fraction = 0.2;
@@ -436,6 +435,9 @@ void IsphStep::shift(ParticleSet& ps, double dt) {
   const double volume = params_.volume(), h = params_.h();
   const double w_dx = params_.kernel.value(params_.dx);
   const double max_shift = max_shift_fraction * params_.dx;
+  // Solids counted where their matter is (eq. 6b), so that the fluid keeps its distance
+  // from a wall instead of being pushed a further dx/2 off it.
+  matter_centres(ps, params_.shifting_wall_offset * params_.dx, matter_centre_);
   grad_c_.resize(n);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
@@ -447,18 +449,8 @@ void IsphStep::shift(ParticleSet& ps, double dt) {
     // factor 1 + R (W/W(dx))⁴; normal part removed at the free surface.
     // Solids out of contact are left out: counting the dry wall above a water line as
     // matter would push the fluid off the wall, exposing more wall — a runaway.
-    Vec2 gc = Vec2::Zero();
-    for (int j : neighbours_.of(i)) {
-      if (!active_[static_cast<std::size_t>(j)]) continue;
-      const Vec2 rij = x[i] - x[static_cast<std::size_t>(j)];
-      // W and ∇W from one distance and one kernel evaluation (= value() and kernel_gradient()).
-      const double r = rij.norm();
-      double wr = 0.0, dw = 0.0;
-      params_.kernel.value_and_derivative(r, wr, dw);
-      const double w = wr / w_dx;
-      const Vec2 grad_w = r <= 0.0 ? Vec2(Vec2::Zero()) : Vec2((dw / r) * rij);
-      gc += volume * (1.0 + shifting_r * w * w * w * w) * grad_w;
-    }
+    const Vec2 gc = shifting_concentration_gradient(x[i], matter_centre_, neighbours_.of(i), params_.kernel, volume, w_dx,
+                                                    [&](int j) { return active_[static_cast<std::size_t>(j)] != 0; });
     Vec2 dr = -params_.shifting * h * ps.velocity[i].norm() * dt * gc;
     if (ps.free_surface[i]) {
       const Vec2 nf = surface_normal_[i];

@@ -41,12 +41,17 @@ def wavenumber(omega, depth, g=9.81):
     return k
 
 
-def first_harmonic(ts, eta, omega):
-    """Least-squares mean, drift, first and second harmonic; returns the complex Z = a - i b."""
+def harmonics(ts, eta, omega):
+    """Least-squares mean, drift, first and second harmonic; returns their complex
+    amplitudes Z1 = a1 - i b1, Z2 = a2 - i b2 of eta = a cos(n w t) + b sin(n w t)."""
     A = np.column_stack([np.ones_like(ts), ts, np.cos(omega * ts), np.sin(omega * ts),
                          np.cos(2 * omega * ts), np.sin(2 * omega * ts)])
     c, *_ = np.linalg.lstsq(A, eta, rcond=None)
-    return complex(c[2], -c[3])
+    return complex(c[2], -c[3]), complex(c[4], -c[5])
+
+
+def first_harmonic(ts, eta, omega):
+    return harmonics(ts, eta, omega)[0]
 
 
 def zero_up_crossing(ts, eta):
@@ -110,15 +115,26 @@ def main():
         Tm = periods.mean() if len(periods) else float("nan")
         Hm = heights.mean() if len(heights) else float("nan")
         eH, eT = (Hm - H) / H, (Tm - T) / T
+        # The first harmonic's height 2|Z1| over the window's whole periods: the wave the maker
+        # made at its own frequency, without the second harmonic, higher ones or noise that
+        # the crest-to-trough height also holds (reported beside it, not the target).
+        n_whole = math.floor((ts[-1] - ts[0]) / T)
+        H1 = H2 = float("nan")
+        if n_whole >= 1:
+            whole = ts <= ts[0] + n_whole * T
+            Z1, Z2 = harmonics(ts[whole], eta[whole], omega)
+            H1, H2 = 2 * abs(Z1), 2 * abs(Z2)
         passed = len(periods) >= 2 and abs(eH) <= 0.10 and abs(eT) <= 0.01
         if counted:
             ok = ok and passed
         result["gauges"][name] = {"x": x, "wavelengths": n_L, "window": [t0, t1], "waves": len(periods),
                                   "T": Tm, "T_error": eT, "H": Hm, "H_error": eH, "mean_level": mean,
-                                  "drift": drift, "counted": counted}
+                                  "drift": drift, "counted": counted,
+                                  "H_first_harmonic": H1, "H_second_harmonic": H2}
         print(f"{name} (x = {x} m, {n_L:.2f} L{'' if counted else ', not counted'}): window {t0:.2f}-{t1:.2f} s, "
               f"{len(periods)} waves; T = {Tm:.4f} s ({100 * eT:+.2f} %), H = {Hm:.4f} m ({100 * eH:+.1f} %), "
-              f"mean level {mean:+.4f} m, drift {drift:+.5f} m/s")
+              f"mean level {mean:+.4f} m, drift {drift:+.5f} m/s; first harmonic 2|Z1| = {H1:.4f} m "
+              f"({100 * (H1 - H) / H:+.1f} %), second 2|Z2| = {H2:.4f} m")
     print(f"H within 10 % and T within 1 % at the gauges {a.min_wavelengths:g}-{a.max_wavelengths:g} L "
           f"from the maker: {'yes' if ok else 'no'}")
 
