@@ -64,6 +64,42 @@ def zero_up_crossing(ts, eta):
     return periods, np.array(heights), eta.mean(), drift[0]
 
 
+class Flume:
+    """The maker's wave and the layout of a flume case (its resolved case.yaml as a dict)."""
+
+    def __init__(self, case):
+        maker = case["waves"]["maker"]
+        absorber = case["waves"].get("absorber")
+        self.H, self.T, self.d = float(maker["height"]), float(maker["period"]), float(maker["depth"])
+        self.ramp = float(maker.get("ramp", 0.0))
+        self.x_maker = float(maker["to"]) if maker["type"] == "relaxation" else float(maker.get("x", 0.0))
+        # The absorber the waves run into: the nearest zone downstream of the maker (the
+        # absorber may be one map or a list of zones, one of them perhaps behind the maker).
+        zones = absorber if isinstance(absorber, list) else ([absorber] if absorber else [])
+        ahead = [float(z["from"]) for z in zones if float(z["from"]) >= self.x_maker]
+        self.x_abs = min(ahead) if ahead else None
+        self.gauge_x = {g["name"]: float(g["x"]) for g in case.get("gauges", [])}
+        self.omega = 2 * math.pi / self.T
+        self.k = wavenumber(self.omega, self.d)
+        kd = self.k * self.d
+        self.cg = 0.5 * (1 + 2 * kd / math.sinh(2 * kd)) * self.omega / self.k
+        self.L = 2 * math.pi / self.k
+
+    def window(self, x, t_end):
+        """The reflection-free window at a gauge at x: from the passing of the ramped train,
+        x/c_g + ramp + T, to the return of the first wave reflected at the absorber."""
+        t0 = (x - self.x_maker) / self.cg + self.ramp + self.T
+        t1 = t_end if self.x_abs is None else self.ramp + (2 * self.x_abs - self.x_maker - x) / self.cg
+        return t0, t1
+
+
+def read_gauges(run):
+    """gauges.csv of a run: the gauge names and the rows (time first)."""
+    with open(f"{run}/gauges.csv") as f:
+        rows = list(csv.reader(f))
+    return rows[0][1:], np.array([[float(v) for v in r] for r in rows[1:]])
+
+
 def main():
     p = argparse.ArgumentParser()
     p.add_argument("run")
@@ -74,27 +110,11 @@ def main():
 
     with open(f"{a.run}/case.yaml") as f:
         case = yaml.safe_load(f)
-    maker = case["waves"]["maker"]
-    absorber = case["waves"].get("absorber")
-    H, T, d = float(maker["height"]), float(maker["period"]), float(maker["depth"])
-    ramp = float(maker.get("ramp", 0.0))
-    x_maker = float(maker["to"]) if maker["type"] == "relaxation" else float(maker.get("x", 0.0))
-    # The absorber the waves run into: the nearest zone downstream of the maker (the
-    # absorber may be one map or a list of zones, one of them perhaps behind the maker).
-    zones = absorber if isinstance(absorber, list) else ([absorber] if absorber else [])
-    ahead = [float(z["from"]) for z in zones if float(z["from"]) >= x_maker]
-    x_abs = min(ahead) if ahead else None
-    gauge_x = {g["name"]: float(g["x"]) for g in case.get("gauges", [])}
-
-    with open(f"{a.run}/gauges.csv") as f:
-        rows = list(csv.reader(f))
-    names, data = rows[0][1:], np.array([[float(v) for v in r] for r in rows[1:]])
+    flume = Flume(case)
+    H, T, ramp, x_maker, x_abs = flume.H, flume.T, flume.ramp, flume.x_maker, flume.x_abs
+    gauge_x, omega, k, cg, L = flume.gauge_x, flume.omega, flume.k, flume.cg, flume.L
+    names, data = read_gauges(a.run)
     t = data[:, 0]
-    omega = 2 * math.pi / T
-    k = wavenumber(omega, d)
-    kd = k * d
-    cg = 0.5 * (1 + 2 * kd / math.sinh(2 * kd)) * omega / k
-    L = 2 * math.pi / k
     print(f"target H = {H} m, T = {T} s; L = {L:.3f} m, c_g = {cg:.3f} m/s; maker at x = {x_maker} m, "
           f"absorber from {x_abs} m; run to {t[-1]:.2f} s")
     result = {"target": {"H": H, "T": T, "L": L}, "gauges": {}, "reflection": None}
@@ -102,8 +122,7 @@ def main():
     for j, name in enumerate(names):
         x = gauge_x.get(name, float("nan"))
         n_L = (x - x_maker) / L
-        t0 = (x - x_maker) / cg + ramp + T
-        t1 = t[-1] if x_abs is None else ramp + (2 * x_abs - x_maker - x) / cg
+        t0, t1 = flume.window(x, t[-1])
         sel = (t >= t0) & (t <= t1)
         ts, eta = t[sel], data[sel, j + 1]
         counted = a.min_wavelengths - 0.02 <= n_L <= a.max_wavelengths + 0.02  # gauge x given to 1 cm
@@ -125,16 +144,23 @@ def main():
             Z1, Z2 = harmonics(ts[whole], eta[whole], omega)
             H1, H2 = 2 * abs(Z1), 2 * abs(Z2)
         passed = len(periods) >= 2 and abs(eH) <= 0.10 and abs(eT) <= 0.01
+        # The period over the whole record after the train's arrival, reflected waves included
+        # (they do not change the period): more waves than the reflection-free window holds.
+        record = t >= t0
+        record_periods = zero_up_crossing(t[record], data[record, j + 1])[0]
+        T_record = record_periods.mean() if len(record_periods) else float("nan")
         if counted:
             ok = ok and passed
         result["gauges"][name] = {"x": x, "wavelengths": n_L, "window": [t0, t1], "waves": len(periods),
                                   "T": Tm, "T_error": eT, "H": Hm, "H_error": eH, "mean_level": mean,
                                   "drift": drift, "counted": counted,
-                                  "H_first_harmonic": H1, "H_second_harmonic": H2}
+                                  "H_first_harmonic": H1, "H_second_harmonic": H2,
+                                  "T_record": T_record, "T_record_waves": len(record_periods)}
         print(f"{name} (x = {x} m, {n_L:.2f} L{'' if counted else ', not counted'}): window {t0:.2f}-{t1:.2f} s, "
               f"{len(periods)} waves; T = {Tm:.4f} s ({100 * eT:+.2f} %), H = {Hm:.4f} m ({100 * eH:+.1f} %), "
               f"mean level {mean:+.4f} m, drift {drift:+.5f} m/s; first harmonic 2|Z1| = {H1:.4f} m "
-              f"({100 * (H1 - H) / H:+.1f} %), second 2|Z2| = {H2:.4f} m")
+              f"({100 * (H1 - H) / H:+.1f} %), second 2|Z2| = {H2:.4f} m; over the record from {t0:.2f} s "
+              f"({len(record_periods)} waves) T = {T_record:.4f} s ({100 * (T_record - T) / T:+.2f} %)")
     print(f"H within 10 % and T within 1 % at the gauges {a.min_wavelengths:g}-{a.max_wavelengths:g} L "
           f"from the maker: {'yes' if ok else 'no'}")
 

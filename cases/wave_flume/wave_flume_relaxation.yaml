@@ -7,23 +7,25 @@ description: >
   horizontal velocity against the wall, which drained the water there by 0.15-0.2 m and
   threw particles over it (docs/validation.md, wave flume). Gauges two, two and a half and
   three wavelengths from the inlet's inner edge, plus quarter-wavelength partners for the
-  reflection analysis; a relaxation absorber of 1.5 wavelengths at the far end. Target as
+  reflection analysis; a relaxation absorber of two wavelengths at the far end, as far from
+  the 3 L gauge as in wave_flume.yaml. Target, numerical viscosity (3e-4 m2/s) and window as
   wave_flume.yaml; analyse with analyse_gauges.py RUN_DIR.
-time: {end: 20.0, cfl: 0.2, dt_max: 2.0e-3, output_interval: 0.05}
+time: {end: 22.0, cfl: 0.2, dt_max: 2.0e-3, output_interval: 0.05}
 fluid:
   dx: 0.02
-  viscosity: 1.0e-6
+  viscosity: 3.0e-4
+  shifting_wall_offset: 0.25   # as wave_flume.yaml (method.md eq. 6b)
   still_water_level: 0.4
   solver: {method: bicgstab, preconditioner: ilu0, tolerance: 1.0e-6, max_iterations: 1000}
   blocks:
-    - box: {min: [0.0, 0.0], max: [13.7, 0.4]}
+    - box: {min: [0.0, 0.0], max: [16.1, 0.4]}
 walls:
-  - polyline: [[0.0, 0.8], [0.0, 0.0], [13.7, 0.0], [13.7, 0.8]]
+  - polyline: [[0.0, 0.8], [0.0, 0.0], [16.1, 0.0], [16.1, 0.8]]
 waves:
   maker: {type: relaxation, from: 1.0, to: 2.94, height: 0.1, period: 1.2, depth: 0.4, theory: stokes2, ramp: 2.4}
   absorber:
     - {type: relaxation, from: 0.0, to: 1.0}
-    - {type: relaxation, from: 10.8, to: 13.7}
+    - {type: relaxation, from: 12.2, to: 16.1}
 gauges:
   - {name: g2L, x: 6.82}
   - {name: g25L, x: 7.79}
@@ -33,6 +35,6 @@ gauges:
   - {name: g1Lq, x: 5.365}
 output:
   fields: [velocity, pressure]
-# Measured (dx = 0.02, 1 thread; docs/validation.md "Wave flume"): the run stops at
-# t = 14.1 s (blow-up); up to then T -0.9 % and H +22 % at 2 L, H +33-37 % at 2.5-3 L, fluid
-# area +4.5 %. Not within the targets.
+# Measured (dx = 0.02, 1 thread; docs/validation.md "Wave flume"): runs to 22 s; at 2, 2.25,
+# 2.5, 3 L: H -3.5, -4.2, -4.9, -9.1 %; T +0.24, -0.46, -0.30, -2.66 % (3 L: four waves, not
+# within 1 %); reflection K_R = 4.4 %.

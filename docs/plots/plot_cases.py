@@ -20,6 +20,9 @@ resolved case.yaml when a run left no summary, e.g. because it was killed):
                                        with the period measured from the gauge record
                  standing_wave_snapshots.png  particles near the surface at t = T/2, 2T
                                        and at the end, coloured by speed
+  wave_flume*    <case>_gauges.png     elevation at the gauges 1-3 wavelengths from the maker
+                                       against +-H/2, the reflection-free window of
+                                       cases/wave_flume/analyse_gauges.py shaded
 
 Several runs of the same case (a resolution sweep) are overlaid, labelled by dx; a run that
 did not end "ok" carries its status in the legend. Front and column height are measured
@@ -97,7 +100,7 @@ class Run:
 
 
 def case_kind(name):
-    for prefix in ("still_water", "dam_break", "standing_wave"):
+    for prefix in ("still_water", "dam_break", "standing_wave", "wave_flume"):
         if name.startswith(prefix):
             return prefix
     return None
@@ -486,6 +489,33 @@ def plot_standing_wave(name, runs, out):
 
 # ---------------------------------------------------------------------------- main
 
+def plot_wave_flume(name, runs, out):
+    sys.path.insert(0, os.path.join(REPO, "cases", "wave_flume"))
+    import analyse_gauges as ag  # the flume's own windows and layout
+
+    run = runs[0]
+    flume = ag.Flume(run.case)
+    names, data = ag.read_gauges(run.path)
+    t = data[:, 0]
+    shown = sorted((flume.gauge_x[n], n) for n in names if n in flume.gauge_x)
+    fig, axes = plt.subplots(len(shown), 1, figsize=(10, 1.9 * len(shown)), sharex=True)
+    for ax, (x, gname) in zip(np.atleast_1d(axes), shown):
+        t0, t1 = flume.window(x, t[-1])
+        ax.axvspan(t0, min(t1, t[-1]), color="0.9", label="reflection-free window")
+        ax.plot(t, data[:, names.index(gname) + 1], lw=0.9, color="C0", label=run.label())
+        for sign in (1, -1):
+            ax.axhline(sign * flume.H / 2, color="k", ls="--", lw=0.7)
+        ax.set_ylabel("η (m)")
+        ax.set_title(f"{gname}: x = {x:g} m, {(x - flume.x_maker) / flume.L:.2f} L from the maker", fontsize=9)
+        ax.set_ylim(-0.9 * flume.H, 0.9 * flume.H)
+    axes_list = np.atleast_1d(axes)
+    axes_list[0].legend(loc="upper left", fontsize=8)
+    axes_list[-1].set_xlabel("t (s)")
+    fig.suptitle(f"{name}: H = {flume.H:g} m (dashed ±H/2), T = {flume.T:g} s", fontsize=10)
+    fig.tight_layout()
+    save(fig, os.path.join(out, f"{name}_gauges.png"))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("runs", nargs="+", help="run directories")
@@ -514,6 +544,8 @@ def main():
                 plot_dam_break(name, runs, args.out, times)
             elif kind == "standing_wave":
                 plot_standing_wave(name, runs, args.out)
+            elif kind == "wave_flume":
+                plot_wave_flume(name, runs, args.out)
         except Exception as exc:  # one bad case must not stop the others
             print(f"{name}: plotting failed: {exc!r}", file=sys.stderr)
     return 0
