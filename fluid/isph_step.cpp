@@ -436,8 +436,10 @@ void IsphStep::shift(ParticleSet& ps, double dt) {
   const double w_dx = params_.kernel.value(params_.dx);
   const double max_shift = max_shift_fraction * params_.dx;
   // Solids counted where their matter is (eq. 6b), so that the fluid keeps its distance
-  // from a wall instead of being pushed a further dx/2 off it.
-  matter_centres(ps, params_.shifting_wall_offset * params_.dx, matter_centre_);
+  // from a wall instead of being pushed a further dx/2 off it; at offset 0, where they stand.
+  const double wall_offset = params_.shifting_wall_offset * params_.dx;
+  if (wall_offset > 0.0) matter_centres(ps, wall_offset, matter_centre_);
+  const std::span<const Vec2> centres = wall_offset > 0.0 ? std::span<const Vec2>(matter_centre_) : x;
   grad_c_.resize(n);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
@@ -449,7 +451,7 @@ void IsphStep::shift(ParticleSet& ps, double dt) {
     // factor 1 + R (W/W(dx))⁴; normal part removed at the free surface.
     // Solids out of contact are left out: counting the dry wall above a water line as
     // matter would push the fluid off the wall, exposing more wall — a runaway.
-    const Vec2 gc = shifting_concentration_gradient(x[i], matter_centre_, neighbours_.of(i), params_.kernel, volume, w_dx,
+    const Vec2 gc = shifting_concentration_gradient(x[i], centres, neighbours_.of(i), params_.kernel, volume, w_dx,
                                                     [&](int j) { return active_[static_cast<std::size_t>(j)] != 0; });
     Vec2 dr = -params_.shifting * h * ps.velocity[i].norm() * dt * gc;
     if (ps.free_surface[i]) {
