@@ -30,9 +30,9 @@ struct FluidParameters {
   /// How far behind a wall particle (and its dummies) the shift counts its matter, in dx,
   /// eq. (6b): ½ continues the fluid lattice through a flat wall; 0 counts the solids where
   /// they stand, which pushes the fluid a further dx/2 off every wall. 0 by default: ¼ keeps
-  /// a piston flume's fluid on its paddle and its waves within the targets, but around
-  /// convex corners it takes too much matter away (a floating box at rest rolled 11° in 4 s,
-  /// the dam break blew up at 0.32 s; docs/validation.md, wave flume). `fluid.shifting_wall_offset`.
+  /// a piston flume's fluid against its paddle (the wave flumes set it), but with it a
+  /// floating box at rest rolled 11° in 4 s and the dam break blew up at 0.32 s, cases with
+  /// convex corners (docs/validation.md, wave flume). `fluid.shifting_wall_offset`.
   double shifting_wall_offset = 0.0;
   double density_relaxation = 0.0;      ///< α of the mixed PPE source, eq. (3)
   double pressure_floor = 0.0;          ///< tension cut-off, Pa (method.md §1)
