@@ -51,6 +51,9 @@ REPO = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, HERE)
 import read_particles as rp  # noqa: E402
 
+sys.path.insert(0, os.path.join(REPO, "cases", "wave_flume"))
+import analyse_gauges as ag  # noqa: E402  the flume's own windows and layout
+
 DAM_REF = os.path.join(REPO, "cases", "dam_break", "reference")
 MAX_PNG_BYTES = 300_000
 DPI = 90
@@ -490,9 +493,6 @@ def plot_standing_wave(name, runs, out):
 # ---------------------------------------------------------------------------- main
 
 def plot_wave_flume(name, runs, out):
-    sys.path.insert(0, os.path.join(REPO, "cases", "wave_flume"))
-    import analyse_gauges as ag  # the flume's own windows and layout
-
     run = runs[0]
     flume = ag.Flume(run.case)
     names, data = ag.read_gauges(run.path)
