@@ -30,6 +30,10 @@ if(ISPHBS_PYTHON3)
            COMMAND ${ISPHBS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/mutate_cases.py
                    --isphbs $<TARGET_FILE:isphbs> --count 150 --seed 6 --jobs 2 --run-sample 3)
   set_tests_properties(mutation_cases_short PROPERTIES LABELS fuzz TIMEOUT 600)
+  # The wave-flume period estimator of cases/wave_flume/analyse_gauges.py (numpy, yaml).
+  add_test(NAME analyse_gauges_fitted_period
+           COMMAND ${ISPHBS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_fitted_period.py)
+  set_tests_properties(analyse_gauges_fitted_period PROPERTIES LABELS unit TIMEOUT 120)
 endif()
 
 if(ISPHBS_BUILD_BENCHMARKS)

@@ -10,9 +10,11 @@ position for a piston or flap, the inner edge (`to`) of a relaxation inlet.
 Height and period, at every gauge: the window opens when the ramped train has passed the
 gauge, x/c_g + ramp + T (linear group velocity), and closes when the first wave reflected
 at the absorber's inner edge can be back, so that the measured wave is the generated one.
-Period: mean zero-up-crossing interval of the signal less its mean and linear drift.
-Height: mean crest-to-trough height of those waves. Target: within 10 % of H, 1 % of T at
-gauges 2-3 wavelengths from the maker.
+Period: the least-squares fit of mean, drift, first and second harmonic with the frequency
+free (fitted_period), with its standard error; also the mean zero-up-crossing interval of the
+signal less its mean and linear drift, with the standard error std(periods)/n of that mean.
+Height: mean crest-to-trough height of the zero-up-crossing waves. Target: within 10 % of H
+and 1 % of T (the fitted period) at gauges 2-3 wavelengths from the maker.
 
 Reflection (two-gauge method of Goda & Suzuki 1976, in its least-squares form over every
 gauge pair or more, Mansard & Funke 1980): over whole periods after the reflected train has
@@ -48,6 +50,41 @@ def harmonics(ts, eta, omega):
                          np.cos(2 * omega * ts), np.sin(2 * omega * ts)])
     c, *_ = np.linalg.lstsq(A, eta, rcond=None)
     return complex(c[2], -c[3]), complex(c[4], -c[5])
+
+
+def _harmonic_fit_residual(ts, eta, omega):
+    """Sum of squared residuals of the least-squares fit of harmonics() at frequency omega."""
+    A = np.column_stack([np.ones_like(ts), ts, np.cos(omega * ts), np.sin(omega * ts),
+                         np.cos(2 * omega * ts), np.sin(2 * omega * ts)])
+    c, *_ = np.linalg.lstsq(A, eta, rcond=None)
+    return float(np.sum((A @ c - eta) ** 2))
+
+
+def fitted_period(ts, eta, omega0):
+    """Period of the wave by a least-squares fit of mean, drift, first and second harmonic with
+    the frequency free (variable projection: the linear coefficients are eliminated, the
+    residual minimised over w within 10 % of omega0), and its standard error from the
+    residual's curvature, var(w) = 2 s^2 / RSS''(w), s^2 = RSS / (N - 7). Unlike the mean
+    zero-up-crossing interval, which depends on the first and last crossing only, every sample
+    counts; returns (T, standard error of T)."""
+    ws = np.linspace(0.9 * omega0, 1.1 * omega0, 401)
+    rss = np.array([_harmonic_fit_residual(ts, eta, w) for w in ws])
+    i = int(np.clip(np.argmin(rss), 1, len(ws) - 2))
+    lo, hi = ws[i - 1], ws[i + 1]
+    g = (math.sqrt(5) - 1) / 2
+    for _ in range(60):  # golden section on the bracketing pair of scan steps
+        a, b = hi - g * (hi - lo), lo + g * (hi - lo)
+        if _harmonic_fit_residual(ts, eta, a) < _harmonic_fit_residual(ts, eta, b):
+            hi = b
+        else:
+            lo = a
+    w = 0.5 * (lo + hi)
+    h = 1e-4 * w
+    r0 = _harmonic_fit_residual(ts, eta, w)
+    curv = (_harmonic_fit_residual(ts, eta, w + h) - 2 * r0 + _harmonic_fit_residual(ts, eta, w - h)) / h ** 2
+    s2 = r0 / max(len(ts) - 7, 1)
+    sw = math.sqrt(2 * s2 / curv) if curv > 0 else float("nan")
+    return 2 * math.pi / w, 2 * math.pi * sw / w ** 2
 
 
 def first_harmonic(ts, eta, omega):
@@ -143,7 +180,14 @@ def main():
             whole = ts <= ts[0] + n_whole * T
             Z1, Z2 = harmonics(ts[whole], eta[whole], omega)
             H1, H2 = 2 * abs(Z1), 2 * abs(Z2)
-        passed = len(periods) >= 2 and abs(eH) <= 0.10 and abs(eT) <= 0.01
+        # The period against its 1 % target is the fitted one: the mean zero-up-crossing
+        # interval over n waves rests on two crossings, and with the crossing-time scatter of
+        # these gauges (per-wave periods ±0.03-0.06 s) its standard error std(periods)/n is
+        # 0.3-1.6 % over the 3-6 waves of a reflection-free window, as large as the target.
+        Tf, sTf = fitted_period(ts, eta, omega)
+        eTf = (Tf - T) / T
+        se_zc = periods.std(ddof=1) / len(periods) if len(periods) >= 2 else float("nan")
+        passed = len(periods) >= 2 and abs(eH) <= 0.10 and abs(eTf) <= 0.01
         # The period over the whole record after the train's arrival, reflected waves included
         # (they do not change the period): more waves than the reflection-free window holds.
         record = t >= t0
@@ -152,12 +196,14 @@ def main():
         if counted:
             ok = ok and passed
         result["gauges"][name] = {"x": x, "wavelengths": n_L, "window": [t0, t1], "waves": len(periods),
-                                  "T": Tm, "T_error": eT, "H": Hm, "H_error": eH, "mean_level": mean,
+                                  "T": Tm, "T_error": eT, "T_standard_error": se_zc,
+                                  "T_fit": Tf, "T_fit_error": eTf, "T_fit_standard_error": sTf, "H": Hm, "H_error": eH, "mean_level": mean,
                                   "drift": drift, "counted": counted,
                                   "H_first_harmonic": H1, "H_second_harmonic": H2,
                                   "T_record": T_record, "T_record_waves": len(record_periods)}
         print(f"{name} (x = {x} m, {n_L:.2f} L{'' if counted else ', not counted'}): window {t0:.2f}-{t1:.2f} s, "
-              f"{len(periods)} waves; T = {Tm:.4f} s ({100 * eT:+.2f} %), H = {Hm:.4f} m ({100 * eH:+.1f} %), "
+              f"{len(periods)} waves; fitted T = {Tf:.4f} s ({100 * eTf:+.2f} ± {100 * sTf / T:.2f} %), "
+              f"zero-up-crossing T = {Tm:.4f} s ({100 * eT:+.2f} ± {100 * se_zc / T:.2f} %), H = {Hm:.4f} m ({100 * eH:+.1f} %), "
               f"mean level {mean:+.4f} m, drift {drift:+.5f} m/s; first harmonic 2|Z1| = {H1:.4f} m "
               f"({100 * (H1 - H) / H:+.1f} %), second 2|Z2| = {H2:.4f} m; over the record from {t0:.2f} s "
               f"({len(record_periods)} waves) T = {T_record:.4f} s ({100 * (T_record - T) / T:+.2f} %)")
