@@ -39,5 +39,6 @@ reference:
 output:
   fields: [velocity, pressure]
 # Measured (dx = 0.02, 1 thread, 791 s; docs/validation.md "Wave flume"): runs to 22 s; at
-# 2, 2.25, 2.5, 3 L: H -5.3, -4.2, -4.9, -5.0 %; T -0.26, +0.64, +0.59, +1.96 % (3 L: three
-# waves, not within 1 %); reflection K_R = 4.6 %.
+# 2, 2.25, 2.5, 3 L: H -5.3, -4.2, -4.9, -5.0 %; T by the least-squares fit of analyse_gauges.py
+# +0.31, +0.22, +0.08, -0.14 % (zero-up-crossing means -0.26, +0.64, +0.59, +1.96 %, the last
+# over three waves); reflection K_R = 4.6 %.

@@ -36,5 +36,6 @@ gauges:
 output:
   fields: [velocity, pressure]
 # Measured (dx = 0.02, 1 thread; docs/validation.md "Wave flume"): runs to 22 s; at 2, 2.25,
-# 2.5, 3 L: H -3.5, -4.2, -4.9, -9.1 %; T +0.24, -0.46, -0.30, -2.66 % (3 L: four waves, not
-# within 1 %); reflection K_R = 4.4 %.
+# 2.5, 3 L: H -3.5, -4.2, -4.9, -9.1 %; T by the least-squares fit of analyse_gauges.py
+# -0.35, -0.44, -0.68, -1.03 % (3 L not within 1 %; zero-up-crossing means +0.24, -0.46,
+# -0.30, -2.66 %); reflection K_R = 4.4 %.
