@@ -15,6 +15,7 @@
 #include "coupling/checkpoint.h"
 #include "coupling/checkpoint_file.h"
 #include "coupling/fluid_body_coupling.h"
+#include "coupling/output_schedule.h"
 #include "coupling/run_directory.h"
 #include "coupling/run_measures.h"
 #include "coupling/run_outputs.h"
@@ -115,6 +116,7 @@ RunOutcome run_case(const LoadedCase& loaded, Scene scene, const RunOptions& opt
   StepStats& stats = run.stats;
   double& t = run.t;
   const double t_end = c.time.end;
+  const OutputSchedule snapshots{c.time.output_interval};
   RunOutcome outcome;
   const auto wall0 = Clock::now();
   const double wall_before = run.wall_seconds_before;  // earlier sessions of a restarted run
@@ -139,7 +141,7 @@ RunOutcome run_case(const LoadedCase& loaded, Scene scene, const RunOptions& opt
     const double dt_limited = dt;  // before landing on the output time: the step the flow allows
     // Land on the next output time in equal steps: a sliver of a step would give an
     // impulsive pressure ∝ 1/Δt and a spurious acceleration that shrinks the next steps.
-    const double t_next_out = std::min(run.next_output * c.time.output_interval, t_end);
+    const double t_next_out = snapshots.target(run.next_output, t_end);
     const double remaining = t_next_out - t;
     if (remaining <= dt * (1.0 + 1e-9)) dt = remaining;
     else dt = remaining / std::ceil(remaining / dt);
@@ -224,9 +226,9 @@ RunOutcome run_case(const LoadedCase& loaded, Scene scene, const RunOptions& opt
     }
     outputs.sample_every_step(t, ps, run.recorded);
     const bool last_step = t >= t_end * (1.0 - 1e-12);
-    if (t >= t_next_out - 1e-9 * c.time.output_interval || last_step) {
+    if (snapshots.reached(t, run.next_output, t_end) || last_step) {
       write_output(t);
-      run.next_output = static_cast<long>(std::floor(t / c.time.output_interval + 0.5)) + 1;
+      run.next_output = snapshots.next_after(t);
       if (!opt.quiet) {
         const double w = wall_seconds();
         std::fprintf(stderr, "[%s] t = %.4f / %.4f s  steps %ld  dt %.2e (%s)  PPE it %d  wall %s  ETA %s\n",
