@@ -23,8 +23,9 @@ struct OutputSchedule {
   /// is a sum of steps and may fall short of it by rounding.
   bool reached(double t, long next, double t_end) const { return t >= target(next, t_end) - slack(); }
 
-  /// The index of the output time that follows an output written at t, a landed-on time.
-  long next_after(double t) const { return static_cast<long>(std::floor(t / interval + 0.5)) + 1; }
+  /// The index of the first output time after an output written at t: t is a landed-on
+  /// time (to rounding) or the run's end, which a restart may extend past the next time.
+  long next_after(double t) const { return static_cast<long>(std::floor((t + slack()) / interval)) + 1; }
 
   /// How far short of a target a step that landed on it may fall.
   double slack() const { return 1e-9 * interval; }

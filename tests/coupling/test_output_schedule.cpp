@@ -1,6 +1,7 @@
 // The schedule of an output written every `interval` of simulated time (output_schedule.h):
 // its times are the multiples of the interval, cut at the run's end; a step that lands on
-// one to rounding has reached it; after it the next multiple follows, none skipped.
+// one to rounding has reached it; after it, or after a run's end between two of them, the
+// next multiple follows, none skipped.
 #include <gtest/gtest.h>
 
 #include "coupling/output_schedule.h"
@@ -32,6 +33,13 @@ TEST(OutputSchedule, AfterAnOutputAtALandedTimeTheNextMultipleFollows) {
   EXPECT_EQ(every.next_after(0.03), 4);
   EXPECT_EQ(every.next_after(0.03 - 1e-12), 4);  // short of it by rounding
   EXPECT_EQ(every.next_after(0.03 + 1e-12), 4);  // past it by rounding
+}
+
+TEST(OutputSchedule, AfterARunEndBetweenTwoTimesTheNextOneIsNotSkipped) {
+  // A run that ended at 0.106 s and is extended by --restart writes 0.11 s next, not 0.12 s.
+  const OutputSchedule every{0.01};
+  EXPECT_EQ(every.next_after(0.106), 11);
+  EXPECT_EQ(every.next_after(0.104), 11);
 }
 
 }  // namespace
