@@ -66,6 +66,17 @@ void check_time(const TimeConfig& time, const CaseDocument& document) {
                                                format_number(max_steps) + ": raise dt_max or shorten the run");
 }
 
+/// gauges.csv beyond any disk; and, since every gauge time ends a step, a run that could
+/// not finish.
+void check_output(const OutputConfig& output, const TimeConfig& time, const CaseDocument& document) {
+  constexpr double max_gauge_rows = 1.0e7;
+  if (!output.gauge_interval) return;
+  if (const double n = time.end / *output.gauge_interval; !(n <= max_gauge_rows))
+    throw document.error_at("output.gauge_interval", "end / gauge_interval = " + format_number(n) +
+                                                         " rows of gauges.csv, more than " +
+                                                         format_number(max_gauge_rows) + ": write them less often");
+}
+
 void check_fluid(const FluidConfig& fluid, const CaseDocument& document) {
   // Every pair through the decision the run makes (scene.cpp, fluid_parameters): what it
   // remaps (cg + ilu0 → jacobi) is solved so; what it cannot solve (cg + ilu, cg +
@@ -354,6 +365,7 @@ void check_case(const CaseConfig& config, const CaseDocument& document) {
   check_joints(config, document);
   check_waves(config.waves, config.fluid.gravity.norm(), document);
   check_probes(config, document);
+  check_output(config.output, config.time, document);
   check_references(config, document);
 }
 

@@ -180,6 +180,8 @@ struct ProbeConfig {
 struct OutputConfig {
   std::vector<std::string> fields{"velocity", "pressure", "free_surface"};
   double checkpoint_interval = 0.0;
+  /// s between rows of gauges.csv; absent: a row at each snapshot (time.output_interval).
+  std::optional<double> gauge_interval;
 };
 
 /// Reference data a case declares; the run writes its own error against it into

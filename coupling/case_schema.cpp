@@ -354,6 +354,9 @@ MapSpec output_keys() {
       field("checkpoint_interval", &O::checkpoint_interval, "s",
             "simulated time between restart checkpoints (DIR/checkpoint.h5, at output steps); 0 = off")
           .range(non_negative),
+      field("gauge_interval", &O::gauge_interval, "s",
+            "simulated time between rows of gauges.csv, apart from the snapshots; absent: a row at each snapshot")
+          .range(positive),
   }};
 }
 
@@ -397,7 +400,7 @@ MapSpec case_keys() {
       section("coupling", &C::coupling, coupling_keys(), "fluid-body coupling"),
       section("gauges", &C::gauges, gauge_keys(), "free-surface elevation gauges"),
       section("probes", &C::probes, probe_keys(), "pressure probes"),
-      section("output", &C::output, output_keys(), "what snapshots hold, checkpoints"),
+      section("output", &C::output, output_keys(), "what snapshots hold, checkpoints, gauge pacing"),
       section("reference", &C::references, reference_keys(),
               "reference data the run compares itself against"),
   }};

@@ -9,8 +9,9 @@
 //    next PPE's warm start, pressure_gradient the next free-surface normals, acceleration
 //    the body and paddle walls' last a_w;
 //  - the loop's own state (run_state.h): time, steps (the reorder every 50 steps counts
-//    them), the output and checkpoint schedule, the Δt limits of the last step, statistics,
-//    extremes, the initial area/energy/fluid count and the series the references use;
+//    them), the output, gauge and checkpoint schedules, the Δt limits of the last step,
+//    statistics, extremes, the initial area/energy/fluid count and the series the
+//    references use;
 //  - the bodies: each model's save() and the shared world's save() — Bullet's transforms,
 //    velocities and interpolation state, then the registered force elements' states (a
 //    lumped mooring line's nodes). Bullet keeps nothing else that changes results:

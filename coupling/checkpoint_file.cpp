@@ -113,6 +113,7 @@ void write_run(H5::Group g, const RunState& r, const PhaseTimes& times) {
   put_attr(g, "t", r.t);
   put_attr(g, "next_output", std::int64_t{r.next_output});
   put_attr(g, "next_checkpoint", std::int64_t{r.next_checkpoint});
+  put_attr(g, "next_gauge", std::int64_t{r.next_gauge});
   put_attr(g, "max_speed", r.max_speed);
   put_attr(g, "max_accel", r.max_accel);
   put_attr(g, "last_coupling_iterations", std::int64_t{r.last_coupling_iterations});
@@ -334,6 +335,9 @@ void read_run(const Reader& in, const H5::Group& g, RunState& r, PhaseTimes& tim
   r.t = in.real(g, "t", attr("t"));
   r.next_output = in.integer(g, "next_output", attr("next_output"));
   r.next_checkpoint = in.integer(g, "next_checkpoint", attr("next_checkpoint"));
+  // Absent from the checkpoints of an isphbs before output.gauge_interval, whose cases
+  // cannot have the key: their gauges follow the snapshots, and the index is not read.
+  if (g.attrExists("next_gauge")) r.next_gauge = in.integer(g, "next_gauge", attr("next_gauge"));
   r.max_speed = in.real(g, "max_speed", attr("max_speed"));
   r.max_accel = in.real(g, "max_accel", attr("max_accel"));
   r.last_coupling_iterations = static_cast<int>(in.integer(g, "last_coupling_iterations", attr("last_coupling_iterations")));

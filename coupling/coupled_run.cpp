@@ -117,6 +117,9 @@ RunOutcome run_case(const LoadedCase& loaded, Scene scene, const RunOptions& opt
   double& t = run.t;
   const double t_end = c.time.end;
   const OutputSchedule snapshots{c.time.output_interval};
+  // With output.gauge_interval, gauges.csv has times of its own, which the steps land on too.
+  std::optional<OutputSchedule> gauge_times;
+  if (c.output.gauge_interval) gauge_times = OutputSchedule{*c.output.gauge_interval};
   RunOutcome outcome;
   const auto wall0 = Clock::now();
   const double wall_before = run.wall_seconds_before;  // earlier sessions of a restarted run
@@ -124,9 +127,13 @@ RunOutcome run_case(const LoadedCase& loaded, Scene scene, const RunOptions& opt
   const auto write_output = [&](double time) {
     outputs.write(time, scene, coupling.loads(), run.last_coupling_iterations, run.recorded);
   };
+  const auto write_own_gauges = [&](double time) {
+    if (gauge_times) outputs.write_gauges(time, scene, run.recorded);
+  };
 
   if (!opt.restart) {
     write_output(0.0);
+    write_own_gauges(0.0);
     outputs.sample_every_step(0.0, ps, run.recorded);
   }
 
@@ -139,9 +146,11 @@ RunOutcome run_case(const LoadedCase& loaded, Scene scene, const RunOptions& opt
     if (fp.viscosity > 0.0) limit_by(viscous_limit * h * h / fp.viscosity, "viscous");
     if (run.max_accel > 0.0) limit_by(acceleration_limit * std::sqrt(h / run.max_accel), "acceleration");
     const double dt_limited = dt;  // before landing on the output time: the step the flow allows
-    // Land on the next output time in equal steps: a sliver of a step would give an
-    // impulsive pressure ∝ 1/Δt and a spurious acceleration that shrinks the next steps.
-    const double t_next_out = snapshots.target(run.next_output, t_end);
+    // Land on the next output time (snapshot or gauge) in equal steps: a sliver of a step
+    // would give an impulsive pressure ∝ 1/Δt and a spurious acceleration that shrinks the
+    // next steps.
+    double t_next_out = snapshots.target(run.next_output, t_end);
+    if (gauge_times) t_next_out = std::min(t_next_out, gauge_times->target(run.next_gauge, t_end));
     const double remaining = t_next_out - t;
     if (remaining <= dt * (1.0 + 1e-9)) dt = remaining;
     else dt = remaining / std::ceil(remaining / dt);
@@ -216,6 +225,7 @@ RunOutcome run_case(const LoadedCase& loaded, Scene scene, const RunOptions& opt
       s << "blow-up at t = " << t << " s, step " << stats.steps << ": " << why.str();
       outcome.status = s.str();
       write_output(t);
+      write_own_gauges(t);
       break;
     }
     if (stats.steps % reorder_interval == 0) {
@@ -226,6 +236,11 @@ RunOutcome run_case(const LoadedCase& loaded, Scene scene, const RunOptions& opt
     }
     outputs.sample_every_step(t, ps, run.recorded);
     const bool last_step = t >= t_end * (1.0 - 1e-12);
+    // Gauges first: a checkpoint at this step must hold their row's samples and next time.
+    if (gauge_times && (gauge_times->reached(t, run.next_gauge, t_end) || last_step)) {
+      write_own_gauges(t);
+      run.next_gauge = gauge_times->next_after(t);
+    }
     if (snapshots.reached(t, run.next_output, t_end) || last_step) {
       write_output(t);
       run.next_output = snapshots.next_after(t);

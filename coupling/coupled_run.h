@@ -1,8 +1,9 @@
 #pragma once
 // The coupled time loop (docs/method.md §6): per step, body models advance under the
 // last fluid loads, their particles move to t + Δt, the fluid takes its projection step,
-// and the new wall pressures give the next loads. Writes every output of a run, and
-// checkpoints every output.checkpoint_interval (checkpoint.h).
+// and the new wall pressures give the next loads. Writes every output of a run (gauges.csv
+// at its own times with output.gauge_interval), and checkpoints every
+// output.checkpoint_interval (checkpoint.h).
 #include <filesystem>
 #include <string>
 

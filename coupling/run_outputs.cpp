@@ -81,15 +81,7 @@ void RunOutputs::write(double time, const Scene& scene, const std::vector<BodyLo
     moorings_->row(time, line->name(), tension.fairlead, tension.anchor);
     recorded.add("mooring." + line->name() + ".tension_fairlead", time, tension.fairlead);
   }
-  if (gauges_) {
-    std::vector<CsvCell> row{CsvCell(time)};
-    for (const auto& g : config_.gauges) {
-      const double eta = surface_elevation(ps, g.x, scene.fluid, scene.still_water_level);
-      row.emplace_back(eta);
-      recorded.add("gauge." + g.name, time, eta);
-    }
-    gauges_->row(row);
-  }
+  if (!config_.output.gauge_interval) write_gauges(time, scene, recorded);
   if (probes_) {
     std::vector<CsvCell> row{CsvCell(time)};
     for (const auto& p : config_.probes) {
@@ -104,6 +96,17 @@ void RunOutputs::write(double time, const Scene& scene, const std::vector<BodyLo
     }
     probes_->row(row);
   }
+}
+
+void RunOutputs::write_gauges(double time, const Scene& scene, RecordedSeries& recorded) {
+  if (!gauges_) return;
+  std::vector<CsvCell> row{CsvCell(time)};
+  for (const auto& g : config_.gauges) {
+    const double eta = surface_elevation(scene.particles, g.x, scene.fluid, scene.still_water_level);
+    row.emplace_back(eta);
+    recorded.add("gauge." + g.name, time, eta);
+  }
+  gauges_->row(row);
 }
 
 void RunOutputs::sample_every_step(double time, const ParticleSet& ps, RecordedSeries& recorded) const {

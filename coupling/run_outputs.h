@@ -2,6 +2,8 @@
 // What a run writes at its output times (docs/case-format.md, "What a run writes"):
 // particles.h5 + particles.xdmf, bodies.csv, moorings.csv, gauges.csv, probes.csv — only
 // those the case declares — and the samples of them that its references are measured on.
+// gauges.csv comes with the others, or at its own times when the case gives
+// output.gauge_interval.
 // Every row and snapshot is on disk when write() returns, so a killed run leaves readable
 // files; a restart keeps them up to its checkpoint and continues them.
 #include <filesystem>
@@ -28,9 +30,12 @@ class RunOutputs {
   RunOutputs(const std::filesystem::path& dir, const CaseConfig& config, const Scene& scene,
              std::optional<double> restart_time, std::vector<std::string>& warnings);
 
-  /// One output time: a snapshot, a row of each table, and their samples in `recorded`.
+  /// One output time: a snapshot, a row of each table, and their samples in `recorded`;
+  /// gauges.csv's row only when the gauges have no interval of their own.
   void write(double time, const Scene& scene, const std::vector<BodyLoad>& loads, int coupling_iterations,
              RecordedSeries& recorded);
+  /// One gauge time: a row of gauges.csv (when the case has gauges) and its samples.
+  void write_gauges(double time, const Scene& scene, RecordedSeries& recorded);
   /// Every step: the front and the column height, when a reference asks for them.
   void sample_every_step(double time, const ParticleSet& particles, RecordedSeries& recorded) const;
 

@@ -1,7 +1,7 @@
 #pragma once
 // What the coupled time loop (coupled_run.cpp) carries from one step to the next besides
-// the scene, the coupling and the fluid step: simulated time, the output and checkpoint
-// schedule, the time-step limits of the last step, the statistics and extremes that go into
+// the scene, the coupling and the fluid step: simulated time, the output, gauge and
+// checkpoint schedules, the time-step limits of the last step, the statistics and extremes that go into
 // summary.json, and the series its references are measured on. A checkpoint stores it
 // whole (checkpoint.h), so that a restarted run continues as if it had never stopped.
 #include <cstddef>
@@ -41,6 +41,7 @@ struct CouplingTotals {
 struct RunState {
   double t = 0.0;
   long next_output = 1;      ///< index of the next output time, next_output × output_interval
+  long next_gauge = 1;       ///< with output.gauge_interval: of the next gauge time, × gauge_interval
   long next_checkpoint = 1;  ///< index of the next checkpoint time, × checkpoint_interval
   /// |u|max and |Δu/Δt|max of the last step: the CFL and acceleration limits of the next Δt.
   double max_speed = 0.0, max_accel = 0.0;

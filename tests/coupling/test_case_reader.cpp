@@ -241,7 +241,11 @@ TEST(CaseKeys, MisspeltSectionIsRefusedWithSuggestion) {
 }
 TEST(CaseKeys, UnknownKeyFarFromAllListsTheKnownOnes) {
   EXPECT_TRUE(refused(kMinimal + "output: {colour: red}\n", "output.colour", 7,
-                      "expected one of: fields, checkpoint_interval"));
+                      "expected one of: fields, checkpoint_interval, gauge_interval"));
+}
+TEST(CaseKeys, MisspeltGaugeIntervalIsRefusedWithSuggestion) {
+  EXPECT_TRUE(refused(kMinimal + "output: {gauge_intervall: 0.01}\n", "output.gauge_intervall", 7,
+                      "unknown key (did you mean 'gauge_interval'?)"));
 }
 TEST(CaseKeys, MissingNameIsRefused) {
   EXPECT_TRUE(
@@ -297,6 +301,20 @@ TEST(CaseTypes, BooleanKeyRefusesYes) {
 TEST(CaseRanges, NonPositiveSpacingIsRefused) {
   EXPECT_TRUE(
       refused("name: t\ntime: {end: 1}\nfluid:\n  dx: 0\n", "fluid.dx", 4, "must be > 0, got 0"));
+}
+TEST(CaseRanges, GaugeIntervalIsAPositiveNumberOrAbsent) {
+  EXPECT_FALSE(load_case_from_string(kMinimal, "case.yaml", {}).config.output.gauge_interval);
+  EXPECT_EQ(load_case_from_string(kMinimal + "output:\n  gauge_interval: 0.01\n", "case.yaml", {})
+                .config.output.gauge_interval,
+            0.01);
+  EXPECT_TRUE(refused(kMinimal + "output:\n  gauge_interval: 0\n", "output.gauge_interval", 8, "must be > 0, got 0"));
+  EXPECT_TRUE(refused(kMinimal + "output:\n  gauge_interval: -0.01\n", "output.gauge_interval", 8,
+                      "must be > 0, got -0.01"));
+  EXPECT_TRUE(refused(kMinimal + "output:\n  gauge_interval: often\n", "output.gauge_interval", 8,
+                      "expected a number, got 'often'"));
+  EXPECT_TRUE(refused(kMinimal + "output:\n  gauge_interval: .inf\n", "output.gauge_interval", 8, "finite number"));
+  EXPECT_TRUE(refused(kMinimal, "output.gauge_interval", 0, "must be > 0, got 0 (from --set output.gauge_interval=0)",
+                      {"output.gauge_interval=0"}));
 }
 TEST(CaseRanges, CourantNumberAboveOneIsRefused) {
   EXPECT_TRUE(

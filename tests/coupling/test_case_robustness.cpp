@@ -188,6 +188,10 @@ TEST(CaseRobustness, MillionsOfSnapshotsAreRefused) {
   EXPECT_TRUE(refused_quickly(kTank, {"time.output_interval=1e-300"}, "time.output_interval", 0,
                               "end / output_interval = 1e+299 snapshots, more than 1e+06"));
 }
+TEST(CaseRobustness, TensOfMillionsOfGaugeRowsAreRefused) {
+  EXPECT_TRUE(refused_quickly(kTank, {"output.gauge_interval=1e-300"}, "output.gauge_interval", 0,
+                              "end / gauge_interval = 1e+299 rows of gauges.csv, more than 1e+07"));
+}
 TEST(CaseRobustness, ATimeStepTooSmallToAdvanceTheClockIsRefused) {
   EXPECT_TRUE(refused_quickly(kTank, {"time.dt_max=1e-20"}, "time.dt_max", 0, "steps at least, more than 1e+12"));
 }

@@ -87,6 +87,7 @@ TEST_F(CheckpointTest, WhatIsWrittenReadsBackBitForBit) {
   run.state.stats.limit_count["cfl"] = 3;
   run.state.stats.dt_min = 1.0 / 3.0;
   run.state.extremes[1].max_rot = 1e-300;
+  run.state.next_gauge = 7;
   const Checkpoint c = capture_checkpoint(run.loaded, run.scene, run.fluid, run.coupling, run.state);
   ASSERT_GT(c.coupling.added_mass.size(), 0);  // the implicit coupling has formed M_a
   ASSERT_GT(c.world_state.values.size(), 0u);
@@ -102,6 +103,7 @@ TEST_F(CheckpointTest, WhatIsWrittenReadsBackBitForBit) {
   expect_same_particles(r.particles, c.particles);
   EXPECT_EQ(r.run.t, c.run.t);
   EXPECT_EQ(r.run.stats.steps, 4);
+  EXPECT_EQ(r.run.next_gauge, 7);
   EXPECT_EQ(r.run.stats.dt_min, 1.0 / 3.0);
   EXPECT_EQ(r.run.stats.limit_count, c.run.stats.limit_count);
   EXPECT_EQ(r.run.extremes.size(), 3u);
