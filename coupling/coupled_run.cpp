@@ -117,9 +117,10 @@ RunOutcome run_case(const LoadedCase& loaded, Scene scene, const RunOptions& opt
   double& t = run.t;
   const double t_end = c.time.end;
   const OutputSchedule snapshots{c.time.output_interval};
-  // With output.gauge_interval, gauges.csv has times of its own, which the steps land on too.
+  // With output.gauge_interval, gauges.csv has times of its own, which the steps land on too
+  // (when there is a gauge to write).
   std::optional<OutputSchedule> gauge_times;
-  if (c.output.gauge_interval) gauge_times = OutputSchedule{*c.output.gauge_interval};
+  if (c.output.gauge_interval && !c.gauges.empty()) gauge_times = OutputSchedule{*c.output.gauge_interval};
   RunOutcome outcome;
   const auto wall0 = Clock::now();
   const double wall_before = run.wall_seconds_before;  // earlier sessions of a restarted run

@@ -1,12 +1,14 @@
 #pragma once
 // When a run writes an output that comes every `interval` of simulated time (the snapshots
-// and tables, time.output_interval; docs/case-format.md): at the times k × interval,
+// and tables, time.output_interval; gauges.csv, output.gauge_interval when given;
+// docs/case-format.md): at the times k × interval,
 // k = 1, 2, …, and at the run's end. The time loop (coupled_run.cpp) shortens the steps
 // before each such time so that one step lands on it, and writes the output at that step.
 // The schedule is pure: the index k of the next time is the run's state (RunState), which a
 // checkpoint stores, so that a restarted run keeps the schedule of the run it continues.
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace isphbs {
 
@@ -30,5 +32,16 @@ struct OutputSchedule {
   /// How far short of a target a step that landed on it may fall.
   double slack() const { return 1e-9 * interval; }
 };
+
+/// Two output times of different schedules that the steps land on, `gap` apart.
+struct ScheduleGap {
+  double gap = 0.0;
+  double earlier = 0.0, later = 0.0;  ///< s
+};
+
+/// The closest pair of times of `a` and `b` up to t_end that are not the same time: the
+/// shortest step the time loop takes to land on both. Absent when every time of the sparser
+/// schedule is one of the other's (a multiple of the denser interval).
+std::optional<ScheduleGap> closest_times(const OutputSchedule& a, const OutputSchedule& b, double t_end);
 
 }  // namespace isphbs

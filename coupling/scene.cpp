@@ -11,6 +11,7 @@
 #include "bodies/registry.h"
 #include "coupling/body_outline.h"
 #include "coupling/case_scalar.h"
+#include "coupling/output_schedule.h"
 #include "coupling/wave_absorbers.h"
 #include "fluid/pressure_solver.h"
 #include "fluid/fluid_fill.h"
@@ -204,6 +205,25 @@ void warn_about_wave(const RegularWave& wave, const WaveValidity& v, const WaveM
   if (m.theory == "linear" && paddle && v.ursell > 10.0)
     scene.warnings.push_back("waves.maker.theory: a first-order paddle at Ursell number " + brief(v.ursell) +
                              " also radiates a spurious free second harmonic; consider theory: second_order");
+}
+
+/// With times of their own, gauges make the steps land on them as on the snapshots: a gauge
+/// time just off a snapshot time makes a sliver of a step, whose pressure ∝ 1/Δt is
+/// impulsive (coupled_run.cpp lands in equal steps to avoid exactly that).
+void warn_about_gauge_times(const CaseConfig& c, Scene& scene) {
+  if (!c.output.gauge_interval) return;
+  if (c.gauges.empty()) {
+    scene.warnings.push_back("output.gauge_interval: the case has no gauges, so it paces nothing");
+    return;
+  }
+  const double sliver = 0.1 * c.time.dt_max;
+  const auto pair = closest_times(OutputSchedule{c.time.output_interval}, OutputSchedule{*c.output.gauge_interval},
+                                  c.time.end);
+  if (!pair || pair->gap >= sliver) return;
+  scene.warnings.push_back("output.gauge_interval: the steps land on every snapshot and every gauge time, and t = " +
+                           brief(pair->earlier) + " s and t = " + brief(pair->later) + " s are " + brief(pair->gap) +
+                           " s apart, less than dt_max/10: a step that short gives an impulsive pressure; take a "
+                           "gauge_interval that divides time.output_interval, or a multiple of it");
 }
 
 }  // namespace
@@ -434,6 +454,7 @@ Scene build_scene(const LoadedCase& loaded) {
     said.push_back(d.str());
   }
   add_absorbers(c, still_water_level, scene);
+  warn_about_gauge_times(c, scene);
 
   // Fluid blocks, clipped by walls and bodies.
   const double clearance = wall_clearance_fraction * dx;

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "coupling/csv_table.h"
+#include "coupling/scene.h"
 #include "tests/coupling/case_test_support.h"
 
 namespace isphbs {
@@ -126,6 +127,23 @@ TEST_F(GaugeIntervalRun, AKilledAndRestartedRunWritesTheUninterruptedGaugesCsv) 
   ASSERT_EQ(restarted.exit_code, 0) << restarted.err;
   EXPECT_EQ(read_text(dir / "gauges.csv"), read_text(full / "gauges.csv")) << "gauges.csv is not byte-identical";
   EXPECT_EQ(read_text(dir / "probes.csv"), read_text(full / "probes.csv")) << "probes.csv is not byte-identical";
+}
+
+TEST(GaugeIntervalScene, GaugeTimesJustOffTheSnapshotsAndGaugeTimesWithoutGaugesAreWarnedAbout) {
+  const auto warnings_with = [](const std::vector<std::string>& set) {
+    return build_scene(load_case_from_string(kStillTank, "case.yaml", set)).warnings;
+  };
+  EXPECT_TRUE(warnings_with({}).empty());  // 0.01 s divides 0.05 s
+  // 0.0499 s lands 1e-4 s before the snapshot of 0.05 s, a twentieth of dt_max.
+  const std::vector<std::string> sliver = warnings_with({"output.gauge_interval=0.0499"});
+  ASSERT_EQ(sliver.size(), 1u);
+  EXPECT_NE(sliver[0].find("output.gauge_interval: the steps land on every snapshot and every gauge time, and "
+                           "t = 0.0499 s and t = 0.05 s are 0.0001 s apart, less than dt_max/10"),
+            std::string::npos)
+      << sliver[0];
+  const std::vector<std::string> none = warnings_with({"gauges=[]"});
+  ASSERT_EQ(none.size(), 1u);
+  EXPECT_EQ(none[0], "output.gauge_interval: the case has no gauges, so it paces nothing");
 }
 
 }  // namespace
