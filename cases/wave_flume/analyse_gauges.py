@@ -43,21 +43,24 @@ def wavenumber(omega, depth, g=9.81):
     return k
 
 
-def harmonics(ts, eta, omega):
-    """Least-squares mean, drift, first and second harmonic; returns their complex
-    amplitudes Z1 = a1 - i b1, Z2 = a2 - i b2 of eta = a cos(n w t) + b sin(n w t)."""
+def _harmonic_fit(ts, eta, omega):
+    """Least-squares fit of mean, drift, first and second harmonic at frequency omega: the
+    coefficients (mean, drift, a1, b1, a2, b2) and the sum of squared residuals."""
     A = np.column_stack([np.ones_like(ts), ts, np.cos(omega * ts), np.sin(omega * ts),
                          np.cos(2 * omega * ts), np.sin(2 * omega * ts)])
     c, *_ = np.linalg.lstsq(A, eta, rcond=None)
+    return c, float(np.sum((A @ c - eta) ** 2))
+
+
+def harmonics(ts, eta, omega):
+    """Least-squares mean, drift, first and second harmonic; returns their complex
+    amplitudes Z1 = a1 - i b1, Z2 = a2 - i b2 of eta = a cos(n w t) + b sin(n w t)."""
+    c = _harmonic_fit(ts, eta, omega)[0]
     return complex(c[2], -c[3]), complex(c[4], -c[5])
 
 
 def _harmonic_fit_residual(ts, eta, omega):
-    """Sum of squared residuals of the least-squares fit of harmonics() at frequency omega."""
-    A = np.column_stack([np.ones_like(ts), ts, np.cos(omega * ts), np.sin(omega * ts),
-                         np.cos(2 * omega * ts), np.sin(2 * omega * ts)])
-    c, *_ = np.linalg.lstsq(A, eta, rcond=None)
-    return float(np.sum((A @ c - eta) ** 2))
+    return _harmonic_fit(ts, eta, omega)[1]
 
 
 def fitted_period(ts, eta, omega0):
