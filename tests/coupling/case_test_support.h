@@ -46,15 +46,17 @@ struct CliResult {
 };
 
 /// Runs `isphbs ARGS` (the build's binary), its stdout and stderr captured in files in `dir`.
+/// The whole content of a file, byte for byte ("" when it cannot be read).
+inline std::string read_text(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
 inline CliResult run_isphbs(const std::string& args, const fs::path& dir) {
   const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
   const std::string cmd = std::string(ISPHBS_BINARY) + " " + args + " > " + out.string() + " 2> " + err.string();
   const int status = std::system(cmd.c_str());
-  const auto text_of = [](const fs::path& file) {
-    std::ifstream in(file);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  };
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text_of(out), text_of(err)};
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_text(out), read_text(err)};
 }
 
 // A tank x in [-0.5, 3] m, 0.8 m tall, 0.4 m of water at dx = 0.04 (lines 1-9): scenes

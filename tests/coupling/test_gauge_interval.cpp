@@ -9,8 +9,6 @@
 #include <cmath>
 #include <csignal>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "coupling/csv_table.h"
@@ -66,13 +64,6 @@ std::size_t snapshot_count(const fs::path& h5) {
   return file.openGroup("/snapshots").getNumObjs();
 }
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 TEST_F(GaugeIntervalRun, GaugesAreWrittenEveryIntervalAndSnapshotsAndProbesAtTheirOwnTimes) {
   const fs::path out = run("paced");
   const CsvColumns gauges = read_csv_columns(out / "gauges.csv");
@@ -125,8 +116,8 @@ TEST_F(GaugeIntervalRun, AKilledAndRestartedRunWritesTheUninterruptedGaugesCsv) 
 
   const case_test::CliResult restarted = isphbs("run --restart " + dir.string() + " --quiet");
   ASSERT_EQ(restarted.exit_code, 0) << restarted.err;
-  EXPECT_EQ(read_text(dir / "gauges.csv"), read_text(full / "gauges.csv")) << "gauges.csv is not byte-identical";
-  EXPECT_EQ(read_text(dir / "probes.csv"), read_text(full / "probes.csv")) << "probes.csv is not byte-identical";
+  for (const char* table : {"gauges.csv", "probes.csv"})
+    EXPECT_EQ(case_test::read_text(dir / table), case_test::read_text(full / table)) << table << " is not byte-identical";
 }
 
 TEST(GaugeIntervalScene, GaugeTimesJustOffTheSnapshotsAndGaugeTimesWithoutGaugesAreWarnedAbout) {

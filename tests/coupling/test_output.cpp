@@ -9,13 +9,13 @@
 #include <fstream>
 #include <limits>
 #include <regex>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "coupling/csv_table.h"
 #include "coupling/run_directory.h"
 #include "coupling/snapshot_writer.h"
+#include "tests/coupling/case_test_support.h"
 
 namespace isphbs {
 namespace {
@@ -37,12 +37,7 @@ class OutputTest : public ::testing::Test {
   fs::path dir_;
 };
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using case_test::read_text;
 
 std::size_t occurrences(const std::string& text, const std::string& what) {
   std::size_t n = 0;
