@@ -5,6 +5,7 @@
 #include <csignal>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <optional>
 #include <span>
 #include <sstream>
@@ -74,11 +75,11 @@ long remove_escaped(Scene& scene, const Vec2& lo, const Vec2& hi) {
 /// Checkpoints are written at output steps: the first at or after each multiple of
 /// output.checkpoint_interval, and the last step of a run that ends well (so that it can be
 /// extended with --restart and a later time.end). At an output step every output up to t
-/// is written, so a restart keeps exactly the rows and snapshots up to the checkpoint.
-bool checkpoint_due(const CaseConfig& c, const RunState& run, bool last_step) {
-  const double interval = c.output.checkpoint_interval;
-  if (!(interval > 0.0)) return false;
-  return last_step || run.t >= static_cast<double>(run.next_checkpoint) * interval - 1e-9 * c.time.output_interval;
+/// is written, so a restart keeps exactly the rows and snapshots up to the checkpoint. The
+/// steps do not land on checkpoint times, so the schedule has no end to stop short at.
+bool checkpoint_due(const OutputSchedule& checkpoints, const RunState& run, bool last_step) {
+  if (!(checkpoints.interval > 0.0)) return false;
+  return last_step || checkpoints.reached(run.t, run.next_checkpoint, std::numeric_limits<double>::infinity());
 }
 
 }  // namespace
@@ -116,7 +117,7 @@ RunOutcome run_case(const LoadedCase& loaded, Scene scene, const RunOptions& opt
   StepStats& stats = run.stats;
   double& t = run.t;
   const double t_end = c.time.end;
-  const OutputSchedule snapshots{c.time.output_interval};
+  const OutputSchedule snapshots{c.time.output_interval}, checkpoints{c.output.checkpoint_interval};
   // With output.gauge_interval, gauges.csv has times of its own, which the steps land on too
   // (when there is a gauge to write).
   std::optional<OutputSchedule> gauge_times;
@@ -251,9 +252,8 @@ RunOutcome run_case(const LoadedCase& loaded, Scene scene, const RunOptions& opt
                      c.name.c_str(), t, t_end, stats.steps, dt, limit.c_str(), r.solve.iterations,
                      format_time(w).c_str(), format_time(w * (t_end - t) / t).c_str());
       }
-      if (checkpoint_due(c, run, last_step)) {
-        const double interval = c.output.checkpoint_interval;
-        run.next_checkpoint = static_cast<long>(std::floor((t + 1e-9 * c.time.output_interval) / interval)) + 1;
+      if (checkpoint_due(checkpoints, run, last_step)) {
+        run.next_checkpoint = checkpoints.next_after(t);
         const auto started = Clock::now();
         run.wall_seconds_before = wall_seconds();  // what a restart from here adds its own to
         write_checkpoint(dir / "checkpoint.h5", capture_checkpoint(loaded, scene, fluid, coupling, run));

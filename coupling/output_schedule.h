@@ -4,6 +4,8 @@
 // docs/case-format.md): at the times k × interval,
 // k = 1, 2, …, and at the run's end. The time loop (coupled_run.cpp) shortens the steps
 // before each such time so that one step lands on it, and writes the output at that step.
+// Checkpoints (output.checkpoint_interval) use the same times without landing on them: one
+// is written at the first snapshot step at or after each.
 // The schedule is pure: the index k of the next time is the run's state (RunState), which a
 // checkpoint stores, so that a restarted run keeps the schedule of the run it continues.
 #include <algorithm>
