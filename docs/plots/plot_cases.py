@@ -499,7 +499,8 @@ def plot_wave_flume(name, runs, out):
     t = data[:, 0]
     shown = sorted((flume.gauge_x[n], n) for n in names if n in flume.gauge_x)
     fig, axes = plt.subplots(len(shown), 1, figsize=(10, 1.9 * len(shown)), sharex=True)
-    for ax, (x, gname) in zip(np.atleast_1d(axes), shown):
+    axes = np.atleast_1d(axes)
+    for ax, (x, gname) in zip(axes, shown):
         t0, t1 = flume.window(x, t[-1])
         ax.axvspan(t0, min(t1, t[-1]), color="0.9", label="reflection-free window")
         ax.plot(t, data[:, names.index(gname) + 1], lw=0.9, color="C0", label=run.label())
@@ -508,9 +509,8 @@ def plot_wave_flume(name, runs, out):
         ax.set_ylabel("η (m)")
         ax.set_title(f"{gname}: x = {x:g} m, {(x - flume.x_maker) / flume.L:.2f} L from the maker", fontsize=9)
         ax.set_ylim(-0.9 * flume.H, 0.9 * flume.H)
-    axes_list = np.atleast_1d(axes)
-    axes_list[0].legend(loc="upper left", fontsize=8)
-    axes_list[-1].set_xlabel("t (s)")
+    axes[0].legend(loc="upper left", fontsize=8)
+    axes[-1].set_xlabel("t (s)")
     fig.suptitle(f"{name}: H = {flume.H:g} m (dashed ±H/2), T = {flume.T:g} s", fontsize=10)
     fig.tight_layout()
     save(fig, os.path.join(out, f"{name}_gauges.png"))
