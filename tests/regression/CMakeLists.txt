@@ -48,8 +48,10 @@ target_compile_definitions(regression_restart PRIVATE
   ISPHBS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ISPHBS_BINARY="$<TARGET_FILE:isphbs>"
   ISPHBS_RUN_DIR="${CMAKE_CURRENT_BINARY_DIR}/runs")
 add_dependencies(regression_restart isphbs)
+# Two of its tests compare against one uninterrupted run in one run directory, made by
+# whichever comes first: ctest runs each test in its own process, so run them one at a time.
 gtest_discover_tests(regression_restart PROPERTIES LABELS regression TIMEOUT 300
-                     ENVIRONMENT OMP_WAIT_POLICY=passive DISCOVERY_TIMEOUT 60)
+                     ENVIRONMENT OMP_WAIT_POLICY=passive RESOURCE_LOCK restart_runs DISCOVERY_TIMEOUT 60)
 
 # Runs that blow up on purpose (issue #6): exit code 1, status, readable particles.h5.
 add_executable(regression_blow_up test_blow_up.cpp)

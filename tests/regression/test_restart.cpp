@@ -116,7 +116,9 @@ void expect_same_snapshots(const fs::path& a_file, const fs::path& b_file) {
   }
 }
 
-/// The uninterrupted heave decay to 0.3 s, run once for the tests that compare with it.
+/// The uninterrupted heave decay to 0.3 s, run once per test process for the tests that
+/// compare with it. ctest gives every test its own process, so two of them write this one
+/// directory: tests/regression/CMakeLists.txt locks them against running at once.
 const fs::path& uninterrupted_heave() {
   static const fs::path dir = [] {
     const json s = run_case(kHeave, "restart_heave_uninterrupted", kThreads + " " + kHeaveSettings + " --set time.end=0.3");
