@@ -30,7 +30,9 @@
 # Environment: ISPHBS (default build/coupling/isphbs), FOAM_RES ("5 7 10 14 20 40": column
 # width a over the cell size), SPH_RES ("20 40 80": a/dx), END (0.12 s, the front window),
 # DT_MAX (0.002 s; empty: no lifted-cap runs), DEFAULT_POLICY_RES ("20"; empty: none),
-# PNG (plot path), PYTHON (/usr/bin/python3). Not part of the tests or CI. About 7 min on
+# PNG (plot path), PYTHON (/usr/bin/python3), SPH_SET (space-separated KEY=VALUE overrides
+# passed to every isphbs run as --set, e.g. "fluid.solver.preconditioner=ilu0"; default none:
+# the case file as it is). Not part of the tests or CI. About 7 min on
 # the project's 2 cores at load 7-9 (mostly the isphbs a/80 runs).
 
 set -u
@@ -49,6 +51,7 @@ END=${END:-0.12}
 DT_MAX=${DT_MAX-0.002}
 DEFAULT_POLICY_RES=${DEFAULT_POLICY_RES-"20"}
 PNG=${PNG:-$REPO/docs/img/side_by_side_dam_break.png}
+SPH_SET=${SPH_SET:-}
 SBS="$PYTHON $HERE/side_by_side.py"
 
 if [ ! -x "$ISPHBS" ]; then
@@ -101,8 +104,9 @@ lane_isphbs() {
         dx=$($PYTHON -c "print('%.8g' % ($A / $n))")
         d=$OUT/isphbs/a_${n}_t$thr${dtmax:+_dtmax$dtmax}${policy:+_$policy}
         [ -n "$dtmax" ] && extra=(--set time.dt_max="$dtmax")
+        for kv in $SPH_SET; do extra+=(--set "$kv"); done
         rm -rf "$d"; mkdir -p "$d"
-        echo "{\"a_over_dx\": $n, \"threads\": $thr, \"dt_max\": \"${dtmax:-case}\", \"omp_wait_policy\": \"${policy:-default}\"}" > "$d/run.json"
+        echo "{\"a_over_dx\": $n, \"threads\": $thr, \"dt_max\": \"${dtmax:-case}\", \"omp_wait_policy\": \"${policy:-default}\", \"set\": \"$SPH_SET\"}" > "$d/run.json"
         if [ -n "$policy" ]; then export OMP_WAIT_POLICY=$policy; else unset OMP_WAIT_POLICY; fi
         timed isphbs "$d" "$ISPHBS" run "$CASE" --out "$d" --quiet --threads "$thr" \
             --set fluid.dx="$dx" --set time.end="$END" "${extra[@]}"

@@ -402,7 +402,8 @@ def report(out, case, png):
                     "omp": run.get("omp_wait_policy", "default"),
                     "dt_max": c["time"]["dt_max"] if run["dt_max"] == "case" else float(run["dt_max"]),
                     "variant": ("case file" if run["dt_max"] == "case" else f"dt_max {run['dt_max']}")
-                    + ("" if run.get("omp_wait_policy", "default") == "default" else f", OMP {run['omp_wait_policy']}"),
+                    + ("" if run.get("omp_wait_policy", "default") == "default" else f", OMP {run['omp_wait_policy']}")
+                    + (f", {run['set']}" if run.get("set") else ""),
                     "error": fr["error"], "samples": fr.get("samples"), "wall": s["wall_time_s"],
                     "wall_process": t["isphbs"][0], "cpu": t["isphbs"][1], "status": s.get("status"),
                     "particles": s.get("particles", {}).get("fluid"), "steps": s.get("steps"),
