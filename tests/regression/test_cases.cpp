@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 #include <iterator>
+#include <numbers>
 #include <sys/wait.h>
 
 #include <nlohmann/json.hpp>
@@ -114,6 +115,34 @@ TEST(DamBreak, DISABLED_ColumnFollowsConvergedVofTo0p4s) {
   const json s = run_case("cases/dam_break/dam_break.yaml", "dam_break_column_0p4");
   ASSERT_EQ(s["status"], "ok");
   EXPECT_LT(reference(s, "column_vs_interfoam")["error"].get<double>(), 0.03);
+}
+
+/// Fully submerged circle in prescribed heave (cases/submerged_heaving_circle): the flow is
+/// symmetric, so fx = 0, and over whole periods the vertical load averages to the buoyancy
+/// ρgπR² = 197.2 N/m — the mean second-order force is ≈ ρ(Aω)²R = 2 N/m (1 %), so 3 %; fx
+/// within 5 % of the buoyancy at every output (1 % is measured before the breakdown below).
+/// The first period is left out of the mean: the body starts impulsively at Aω.
+// DISABLED — known gap (docs/validation.md, "Moving bodies", Session 8): the fluid loses
+// contact with the moving wall and the run stops at t = 1.86 s; enable when it passes.
+TEST(SubmergedHeavingCircle, DISABLED_SymmetricLoadsAndMeanBuoyancyOver4Periods) {
+  const json s = run_case("cases/submerged_heaving_circle/submerged_heaving_circle.yaml", "submerged_heaving_circle",
+                          "--threads 2");
+  ASSERT_EQ(s["status"], "ok");
+  const isphbs::regression::BodySeries b = isphbs::regression::read_body_series(
+      isphbs::regression::run_dir("submerged_heaving_circle") / "bodies.csv", "circle");
+  ASSERT_GT(b.rows(), 100u);
+  const double buoyancy = 1000.0 * 9.81 * std::numbers::pi * 0.08 * 0.08;
+  double fy_sum = 0.0;
+  int fy_rows = 0;
+  for (std::size_t r = 0; r < b.rows(); ++r) {
+    EXPECT_LT(std::abs(b["fx"][r]), 0.05 * buoyancy) << "t = " << b["time"][r];
+    if (b["time"][r] > 1.0 + 1e-9 && b["time"][r] <= 4.0 + 1e-9) {
+      fy_sum += b["fy"][r];
+      ++fy_rows;
+    }
+  }
+  ASSERT_GT(fy_rows, 0);
+  EXPECT_NEAR(fy_sum / fy_rows, buoyancy, 0.03 * buoyancy);
 }
 
 /// Standing wave A = 0.02 m, kA = 0.063, d/dx = 40: the period of linear theory within
