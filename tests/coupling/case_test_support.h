@@ -7,12 +7,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "coupling/case_reader.h"
+#include "tests/read_text.h"
 
 namespace isphbs::case_test {
 
@@ -45,13 +45,9 @@ struct CliResult {
   std::string out, err;
 };
 
-/// Runs `isphbs ARGS` (the build's binary), its stdout and stderr captured in files in `dir`.
-/// The whole content of a file, byte for byte ("" when it cannot be read).
-inline std::string read_text(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
+using test::read_text;
 
+/// Runs `isphbs ARGS` (the build's binary), its stdout and stderr captured in files in `dir`.
 inline CliResult run_isphbs(const std::string& args, const fs::path& dir) {
   const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
   const std::string cmd = std::string(ISPHBS_BINARY) + " " + args + " > " + out.string() + " 2> " + err.string();

@@ -209,9 +209,9 @@ TEST(CaseError, WhatIsOneLineWithFileLineColumnAndKeyPath) {
 }
 
 TEST(CaseSchema, EveryKeyIsDocumented) {
-  std::ifstream doc(std::string(ISPHBS_SOURCE_DIR) + "/docs/case-format.md");
-  ASSERT_TRUE(doc) << "docs/case-format.md is missing";
-  const std::string text((std::istreambuf_iterator<char>(doc)), std::istreambuf_iterator<char>());
+  const std::filesystem::path doc = std::string(ISPHBS_SOURCE_DIR) + "/docs/case-format.md";
+  ASSERT_TRUE(std::filesystem::exists(doc)) << "docs/case-format.md is missing";
+  const std::string text = case_test::read_text(doc);
   int keys = 0;
   for_each_key(case_schema(), [&](const std::string& path, const KeySpec&) {
     ++keys;

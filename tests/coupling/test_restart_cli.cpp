@@ -7,7 +7,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -120,10 +119,7 @@ TEST_F(RestartCliTest, AFinishedRunIsExtendedToALaterEnd) {
   const nlohmann::json s = nlohmann::json::parse(in);
   EXPECT_EQ(s["status"], "ok");
   EXPECT_DOUBLE_EQ(s["simulated_time"].get<double>(), 0.05);
-  std::ifstream yaml(run / "case.yaml");
-  std::stringstream text;
-  text << yaml.rdbuf();
-  EXPECT_NE(text.str().find("end: 0.05"), std::string::npos) << "case.yaml holds the case the run continued with";
+  EXPECT_NE(case_test::read_text(run / "case.yaml").find("end: 0.05"), std::string::npos) << "case.yaml holds the case the run continued with";
   // ... and a second restart accepts the rewritten case.yaml.
   EXPECT_EQ(isphbs("run --restart " + run.string() + " --quiet --set time.end=0.06").exit_code, 0);
 }

@@ -2,6 +2,7 @@
 # would, and checks its summary.json against the case's analytic or measured reference.
 add_executable(regression_cases test_cases.cpp)
 target_link_libraries(regression_cases PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_include_directories(regression_cases PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(regression_cases PRIVATE
   ISPHBS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ISPHBS_BINARY="$<TARGET_FILE:isphbs>"
   ISPHBS_RUN_DIR="${CMAKE_CURRENT_BINARY_DIR}/runs")
@@ -56,6 +57,7 @@ gtest_discover_tests(regression_restart PROPERTIES LABELS regression TIMEOUT 300
 # Runs that blow up on purpose (issue #6): exit code 1, status, readable particles.h5.
 add_executable(regression_blow_up test_blow_up.cpp)
 target_link_libraries(regression_blow_up PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json ${HDF5_LIBRARIES})
+target_include_directories(regression_blow_up PRIVATE ${PROJECT_SOURCE_DIR})
 target_include_directories(regression_blow_up SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(regression_blow_up PRIVATE
   ISPHBS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ISPHBS_BINARY="$<TARGET_FILE:isphbs>"

@@ -15,9 +15,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/read_text.h"
+
 namespace isphbs::regression {
 
 namespace fs = std::filesystem;
+using test::read_text;
 
 /// The run directory of `run_name` under the build tree.
 inline fs::path run_dir(const std::string& run_name) { return fs::path(ISPHBS_RUN_DIR) / run_name; }

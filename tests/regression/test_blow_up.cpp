@@ -10,11 +10,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <string>
 #include <sys/wait.h>
 
 #include <nlohmann/json.hpp>
+
+#include "tests/read_text.h"
 
 namespace {
 
@@ -38,8 +39,7 @@ Outcome run(const std::string& case_file, const std::string& name, const std::st
   const int rc = std::system(cmd.c_str());
   Outcome o;
   o.exit_code = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-  std::ifstream e(err);
-  o.stderr_text.assign(std::istreambuf_iterator<char>(e), std::istreambuf_iterator<char>());
+  o.stderr_text = isphbs::test::read_text(err);
   std::ifstream s(out / "summary.json");
   EXPECT_TRUE(s.good()) << "no summary.json after " << cmd;
   o.summary = json::parse(s, nullptr, false);

@@ -8,7 +8,6 @@
 #include <fstream>
 #include <string>
 #include <vector>
-#include <iterator>
 #include <numbers>
 #include <sys/wait.h>
 
@@ -180,8 +179,7 @@ TEST(BadInput, CommandLineRefusesWithKeyPathAndExitCode2) {
                             " 2> " + err.string();
     const int rc = std::system(cmd.c_str());
     EXPECT_TRUE(WIFEXITED(rc) && WEXITSTATUS(rc) == 2) << cmd << " returned " << rc;
-    std::ifstream f(err);
-    const std::string message((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    const std::string message = isphbs::regression::read_text(err);
     EXPECT_NE(message.find(probes[k].expect), std::string::npos) << cmd << "\n" << message;
     EXPECT_FALSE(std::filesystem::exists(out / "summary.json")) << cmd;
   }

@@ -251,8 +251,7 @@ TEST(BadInput, CoupledCaseErrorsNameTheKeyAndExitWith2) {
                             " " + probes[k].sets + " 2> " + err.string();
     const int rc = std::system(cmd.c_str());
     EXPECT_TRUE(WIFEXITED(rc) && WEXITSTATUS(rc) == 2) << cmd << " returned " << rc;
-    std::ifstream f(err);
-    const std::string message((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    const std::string message = read_text(err);
     EXPECT_NE(message.find(case_file), std::string::npos) << cmd << "\n" << message;
     EXPECT_NE(message.find(probes[k].expect), std::string::npos) << cmd << "\n" << message;
     EXPECT_FALSE(fs::exists(out / "summary.json")) << cmd;

@@ -293,10 +293,9 @@ Outcome run_cli(const std::string& verb, const fs::path& dir, const std::string&
   std::string cmd = std::string(ISPHBS_BINARY) + " " + verb + " " + file.string();
   if (verb == "run") cmd += " --quiet --threads 1 --out " + (dir / (name + "_out")).string();
   const int rc = std::system((cmd + " 2> " + err.string() + " > /dev/null").c_str());
-  std::ifstream f(err);
   Outcome o;
   o.exit_code = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-  o.stderr_text.assign(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+  o.stderr_text = read_text(err);
   return o;
 }
 

@@ -38,13 +38,6 @@ const std::string kHeaveSettings =
 // absorber, a gauge and probes: 220 steps to 0.4 s, a checkpoint every 0.1 s.
 const std::string kEverything = "tests/restart/everything_with_state.yaml";
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 /// `isphbs run ARGS --quiet`, expected to be killed by the SIGKILL it sends itself.
 void run_killed(const std::string& args) {
   const std::string cmd = std::string(ISPHBS_BINARY) + " run " + args + " --quiet " + kThreads;
