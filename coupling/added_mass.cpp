@@ -18,7 +18,8 @@ AddedMassReport added_mass_operator(IsphStep& fluid, const ParticleSet& ps, cons
   const std::vector<int>& free = bodies.free_bodies();
   AddedMassReport out;
   out.matrix = Eigen::MatrixXd::Zero(n, n);
-  std::vector<Vec2> unit(ps.size(), Vec2::Zero());
+  std::vector<Vec2> unit(ps.size(), Vec2::Zero()), unit_gradient(ps.size(), Vec2::Zero());
+  const double density = fluid.parameters().density, behind = fluid.parameters().wall_surface_offset;
   for (std::size_t k = 0; k < free.size(); ++k) {
     const int b = free[k];
     const Vec2 centre = scene_bodies[static_cast<std::size_t>(b)].model->kinematics().position;
@@ -30,12 +31,14 @@ AddedMassReport added_mass_operator(IsphStep& fluid, const ParticleSet& ps, cons
       }
       SolveReport solve;
       const std::vector<double> response = fluid.acceleration_response(ps, unit, response_tolerance, solve);
+      // The imposed gradient's response, −ρ a (16), carries the response to the surface (21b).
+      for (std::size_t i = 0; i < ps.size(); ++i) unit_gradient[i] = -density * unit[i];
       out.iterations += solve.iterations;
       out.converged = out.converged && solve.converged;
       const Eigen::Index column = static_cast<Eigen::Index>(3 * k) + dof;
       for (std::size_t m = 0; m < free.size(); ++m) {
         const Vec2 cm = scene_bodies[static_cast<std::size_t>(free[m])].model->kinematics().position;
-        const BodyLoad l = pressure_load(ps, response, free[m], cm);
+        const BodyLoad l = pressure_load(ps, response, unit_gradient, behind, free[m], cm);
         out.matrix.block<3, 1>(static_cast<Eigen::Index>(3 * m), column) << -l.force.x(), -l.force.y(), -l.moment;
       }
     }

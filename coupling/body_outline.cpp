@@ -14,14 +14,15 @@ Mat2 rotation(double angle) {
 }
 }  // namespace
 
-std::vector<Vec2> body_outline(const BodyShape& shape, double dx) {
+std::vector<Vec2> body_outline(const BodyShape& shape, double dx, double behind) {
   switch (shape.type) {
     case BodyShape::Type::box: {
       const double w = 0.5 * shape.width, h = 0.5 * shape.height;
       return {{-w, -h}, {w, -h}, {w, h}, {-w, h}};
     }
     case BodyShape::Type::circle: {
-      const int n = std::max(12, static_cast<int>(std::lround(2.0 * std::numbers::pi * shape.radius / dx)));
+      const double line_radius = std::max(shape.radius - behind, 0.5 * shape.radius);
+      const int n = std::max(12, static_cast<int>(std::lround(2.0 * std::numbers::pi * line_radius / dx)));
       std::vector<Vec2> out;
       for (int k = 0; k < n; ++k) {
         const double a = 2.0 * std::numbers::pi * k / n;
@@ -44,12 +45,12 @@ std::vector<Vec2> place_outline(const std::vector<Vec2>& local, const Vec2& posi
 }
 
 void add_body_particles(ParticleSet& ps, const std::vector<Vec2>& local_outline, const BodyKinematics& pose,
-                        int index, double dx, int layers) {
+                        int index, double dx, int layers, double behind) {
   // The outline is counter-clockwise with the fluid outside; walked clockwise, the
   // fluid is on the left, as add_wall_particles expects.
   std::vector<Vec2> clockwise(local_outline.rbegin(), local_outline.rend());
   ParticleSet local;
-  add_wall_particles(local, WallSpec{clockwise, true, Kind::body_wall, Kind::body_dummy, index}, dx, layers);
+  add_wall_particles(local, WallSpec{clockwise, true, Kind::body_wall, Kind::body_dummy, index, behind}, dx, layers);
   const std::size_t offset = ps.size();
   for (std::size_t i = 0; i < local.size(); ++i) {
     const std::size_t id = ps.add(local.kind[i], local.position[i]);

@@ -53,6 +53,7 @@ struct FluidConfig {
   double shifting = 2.0;
   double shifting_wall_offset = 0.0;   ///< in dx: where the shift counts a wall's matter (method.md 6b)
   double density_relaxation = 0.0;
+  std::string wall_layout = "surface";  ///< surface | behind: wall particles dx/2 behind the surface (method.md 15c)
   double pressure_floor = 0.0;          ///< tension cut-off, Pa
   double wall_row_quality = 0.2;        ///< q below which a wall row is extrapolated (method.md 16b–16c)
   SolverConfig solver;

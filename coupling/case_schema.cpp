@@ -107,6 +107,9 @@ MapSpec fluid_keys() {
       field("density_relaxation", &F::density_relaxation, "-",
             "alpha of the mixed PPE source; 0 = pure divergence-free")
           .range(between(0.0, 1.0)),
+      field("wall_layout", &F::wall_layout, "",
+            "where wall particles stand: on the surface, or dx/2 behind it continuing the fluid lattice (method 15c)")
+          .choices({"surface", "behind"}),
       field("pressure_floor", &F::pressure_floor, "Pa",
             "tension cut-off: PPE pressures below it are raised to it")
           .range(at_most(0.0)),

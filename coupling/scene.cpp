@@ -241,6 +241,7 @@ FluidParameters fluid_parameters(const CaseConfig& c) {
   p.shifting = c.fluid.shifting;
   p.shifting_wall_offset = c.fluid.shifting_wall_offset;
   p.density_relaxation = c.fluid.density_relaxation;
+  p.wall_surface_offset = c.fluid.wall_layout == "behind" ? 0.5 * c.fluid.dx : 0.0;
   p.pressure_floor = c.fluid.pressure_floor;
   p.wall_row_quality = c.fluid.wall_row_quality;
   const SolverConfig& s = c.fluid.solver;
@@ -307,13 +308,19 @@ Scene build_scene(const LoadedCase& loaded) {
                                           n.largest_part + "), more than the " + brief(max_scene_particles) +
                                           " a scene may hold: coarsen dx, or shrink " + n.largest_part);
   const int layers = dummy_layers_for(scene.fluid.kernel.support(), dx);
+  const double behind = scene.fluid.wall_surface_offset;  // eq. (15c)
   ParticleSet& ps = scene.particles;
   std::vector<std::string>& said = scene.description;
 
   // Walls.
   Vec2 lo = Vec2::Constant(1e300), hi = Vec2::Constant(-1e300);
-  for (const WallConfig& w : c.walls) {
-    add_wall_particles(ps, WallSpec{w.polyline, false, Kind::wall, Kind::dummy, -1}, dx, layers);
+  for (std::size_t k = 0; k < c.walls.size(); ++k) {
+    const WallConfig& w = c.walls[k];
+    try {
+      add_wall_particles(ps, WallSpec{w.polyline, false, Kind::wall, Kind::dummy, -1, behind}, dx, layers);
+    } catch (const std::invalid_argument& e) {
+      throw loaded.error_at("walls." + std::to_string(k) + ".polyline", e.what());
+    }
     for (const Vec2& v : w.polyline) { lo = lo.cwiseMin(v); hi = hi.cwiseMax(v); }
   }
   const auto wall_distance = [&](const Vec2& x) {
@@ -321,8 +328,8 @@ Scene build_scene(const LoadedCase& loaded) {
     for (const WallConfig& w : c.walls) d = std::min(d, signed_distance(x, w.polyline, false));
     return d;
   };
-  said.push_back(format_count("wall polylines", c.walls.size()) + ", " +
-                 std::to_string(layers) + " dummy layers");
+  said.push_back(format_count("wall polylines", c.walls.size()) + ", " + std::to_string(layers) + " dummy layers" +
+                 (behind > 0.0 ? ", wall particles dx/2 behind the surface" : ""));
 
   // Bodies: outline, placement checks, particles, model.
   std::vector<std::vector<Vec2>> placed;
@@ -331,7 +338,7 @@ Scene build_scene(const LoadedCase& loaded) {
     const std::string key = "bodies." + std::to_string(b);
     SceneBody body;
     body.name = bc.name;
-    body.outline = body_outline(bc.shape, dx);
+    body.outline = body_outline(bc.shape, dx, behind);
     body.initial.position = bc.position;
     body.initial.angle = bc.angle;
     body.initial.velocity = bc.velocity;
@@ -347,7 +354,11 @@ Scene build_scene(const LoadedCase& loaded) {
       if (outlines_overlap(world_outline, placed[other]))
         throw loaded.error_at(key + ".position", "body '" + bc.name + "' overlaps body '" + c.bodies[other].name + "'");
     placed.push_back(world_outline);
-    add_body_particles(ps, body.outline, body.initial, static_cast<int>(b), dx, layers);
+    try {
+      add_body_particles(ps, body.outline, body.initial, static_cast<int>(b), dx, layers, behind);
+    } catch (const std::invalid_argument& e) {
+      throw loaded.error_at(key + ".shape", "body '" + bc.name + "': " + e.what());
+    }
     scene.bodies.push_back(std::move(body));
   }
   if (!c.bodies.empty()) {
@@ -418,7 +429,7 @@ Scene build_scene(const LoadedCase& loaded) {
       ps_settings.gravity = g;
       const double top = still_water_level + std::max({3.0 * m->height, 0.25 * m->depth, 4.0 * dx});
       try {
-        scene.paddle = std::make_unique<PaddleWall>(ps_settings, ps, dx, layers, top);
+        scene.paddle = std::make_unique<PaddleWall>(ps_settings, ps, dx, layers, behind, top);
       } catch (const std::invalid_argument& e) {
         throw loaded.error_at("waves.maker", e.what());
       }
@@ -503,8 +514,12 @@ Scene build_scene(const LoadedCase& loaded) {
     ps.pressure_gradient[i] = c.fluid.density * c.fluid.gravity;
   }
   // Walls and dummies start hydrostatic too, so that the first solve is a warm start.
-  for (std::size_t i = 0; i < fluid_before; ++i)
+  // A submerged wall particle's gradient is its imposed one (16), ρg at rest: the first
+  // loads carry the wall pressure to the surface with it (21b); a dry one has none.
+  for (std::size_t i = 0; i < fluid_before; ++i) {
     ps.pressure[i] = rho_g * std::max(0.0, scene.still_water_level - ps.position[i].y());
+    if (is_wall(ps.kind[i]) && ps.pressure[i] > 0.0) ps.pressure_gradient[i] = c.fluid.density * c.fluid.gravity;
+  }
   said.push_back(format_count("fluid particles", ps.count(Kind::fluid)) + " in " +
                  format_count("blocks", c.fluid.blocks.size()) + ", dx = " + std::to_string(dx) + " m");
   said.push_back(format_count("wall", ps.count(Kind::wall) + ps.count(Kind::body_wall)) + " and " +

@@ -8,14 +8,15 @@
 
 namespace isphbs {
 
-PaddleWall::PaddleWall(const PaddleSettings& settings, ParticleSet& ps, double dx, int layers, double top)
+PaddleWall::PaddleWall(const PaddleSettings& settings, ParticleSet& ps, double dx, int layers, double behind,
+                       double top)
     : motion_(settings), type_(settings.type), hinge_(motion_.hinge()) {
   const double bottom = settings.still_water_level - settings.depth + dx;
   if (!(top > bottom + dx)) throw std::invalid_argument("paddle: its top must lie above the floor");
   // Walked downwards, the fluid (+x) is on the left.
   const std::vector<Vec2> face{{settings.x, top}, {settings.x, bottom}};
   const std::size_t first = ps.size();
-  add_wall_particles(ps, WallSpec{face, false, Kind::wall, Kind::dummy, -1}, dx, layers);
+  add_wall_particles(ps, WallSpec{face, false, Kind::wall, Kind::dummy, -1, behind}, dx, layers);
   for (std::size_t i = first; i < ps.size(); ++i) {
     index_.push_back(i);
     rest_.push_back(ps.position[i]);

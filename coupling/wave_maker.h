@@ -22,7 +22,7 @@ class PaddleWall {
   /// still_water_level − depth + dx up to `top`, fluid on the +x side, `layers` dummy
   /// layers behind. A flap turns about its hinge; its part below the hinge stays put.
   /// Throws std::invalid_argument as PaddleMotion does.
-  PaddleWall(const PaddleSettings& settings, ParticleSet& particles, double dx, int layers, double top);
+  PaddleWall(const PaddleSettings& settings, ParticleSet& particles, double dx, int layers, double behind, double top);
 
   const PaddleMotion& motion() const { return motion_; }
   /// Number of particles (walls and dummies) the paddle moves or holds.

@@ -35,6 +35,10 @@ struct FluidParameters {
   /// convex corners (docs/validation.md, wave flume). `fluid.shifting_wall_offset`.
   double shifting_wall_offset = 0.0;
   double density_relaxation = 0.0;      ///< α of the mixed PPE source, eq. (3)
+  /// How far behind the surface it stands for a wall particle is placed, along its normal,
+  /// eq. (15c): 0 on the surface (`fluid.wall_layout: surface`, the seed paper's layout),
+  /// dx/2 (`behind`), where the wall and dummy particles continue the fluid lattice.
+  double wall_surface_offset = 0.0;
   double pressure_floor = 0.0;          ///< tension cut-off, Pa (method.md §1)
   /// Smallest quality q = Σₖcₖ/Σₖ|cₖ| of an SFDI wall row kept as a Neumann row (eq. 16b);
   /// below it the row amplifies its neighbours by up to 1/q and is replaced by the

@@ -146,10 +146,13 @@ void IsphStep::mark_contact(const ParticleSet& ps, std::span<const Vec2> x) {
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (!is_wall(ps.kind[i])) continue;
+    // Measured from the surface point the particle stands for (eq. 15c), so that the
+    // contact distance (19) means the same in either wall layout.
+    const Vec2 surface = x[i] + params_.wall_surface_offset * ps.normal[i];
     bool wet = false;
     for (int j : neighbours_.of(i)) {
       const auto js = static_cast<std::size_t>(j);
-      wet = wet || (is_fluid(ps.kind[js]) && (x[js] - x[i]).squaredNorm() < reach2);
+      wet = wet || (is_fluid(ps.kind[js]) && (x[js] - surface).squaredNorm() < reach2);
     }
     active_[i] = wet;
   }
@@ -341,9 +344,12 @@ void IsphStep::write_pressure(ParticleSet& ps) {
     const double p = solution_[static_cast<Eigen::Index>(r)];
     ps.pressure[i] = is_fluid(ps.kind[i]) ? std::max(params_.pressure_floor, p) : p;
   }
-  // Eq. (17): dummies follow their wall particle.
+  // Eq. (17): dummies follow their wall particle. A wet wall particle keeps its imposed
+  // gradient (16), with which the loads carry its pressure to the surface (21b); a dry one
+  // is at atmospheric pressure, and so is its surface.
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
+    if (is_wall(ps.kind[i])) ps.pressure_gradient[i] = active_[i] ? wall_gradient_[i] : Vec2(Vec2::Zero());
     if (!is_dummy(ps.kind[i])) continue;
     const int w = ps.wall_of[i];
     if (w < 0) { ps.pressure[i] = 0.0; continue; }

@@ -18,11 +18,12 @@ namespace {
 using case_test::TempDir;
 
 /// A circle of radius R held at mid-depth in a tank large against it.
-std::string submerged_circle(double dx, const char* model) {
+std::string submerged_circle(double dx, const char* model, const char* wall_layout = "surface") {
   return std::string(R"(name: circle
 time: {end: 0.01, dt_max: 0.001}
 fluid:
-  dx: )") + std::to_string(dx) + R"(
+  wall_layout: )") + wall_layout + R"(
+  dx: )" + std::to_string(dx) + R"(
   solver: {tolerance: 1.0e-9}
   blocks:
     - box: {min: [0.0, 0.0], max: [1.6, 1.2]}
@@ -40,9 +41,9 @@ struct Measured {
   double mass = 0.0;
 };
 
-Measured measure_added_mass(double dx) {
+Measured measure_added_mass(double dx, const char* wall_layout = "surface") {
   TempDir dir;
-  const LoadedCase loaded = load_case(dir.write("circle.yaml", submerged_circle(dx, "rigid")), {});
+  const LoadedCase loaded = load_case(dir.write("circle.yaml", submerged_circle(dx, "rigid", wall_layout)), {});
   Scene scene = build_scene(loaded);
   IsphStep fluid(scene.fluid);
   fluid.detect_free_surface(scene.particles);
@@ -70,6 +71,20 @@ TEST(AddedMass, SubmergedCircleHasTheDisplacedMassInBothDirections) {
   EXPECT_NEAR(m.added_mass(1, 0), 0.0, 0.02 * exact);
   // A circle turning about its centre pushes no fluid: no added inertia beyond round-off of
   // the polygon (a 2 % share of ρπR²·R², the rotational scale).
+  EXPECT_NEAR(m.added_mass(2, 2), 0.0, 0.02 * exact * 0.01);
+}
+
+TEST(AddedMass, WallsBehindTheSurfaceGiveTheDisplacedMassToo) {
+  // The same potential-flow reference and tolerances as above, with the wall particles dx/2
+  // inside the circle (method.md 15c): the response is carried to the outline along the
+  // imposed gradient's response −ρa (21b), so M_a is the outline's, not the smaller circle's
+  // of the wall line (whose ρπr² is 12 % less at R/dx = 8).
+  const Measured m = measure_added_mass(0.0125, "behind");
+  const double exact = 1000.0 * std::numbers::pi * 0.01;
+  EXPECT_NEAR(m.added_mass(0, 0), exact, 0.12 * exact);
+  EXPECT_NEAR(m.added_mass(1, 1), exact, 0.12 * exact);
+  EXPECT_NEAR(m.added_mass(0, 1), 0.0, 0.02 * exact);
+  EXPECT_NEAR(m.added_mass(1, 0), 0.0, 0.02 * exact);
   EXPECT_NEAR(m.added_mass(2, 2), 0.0, 0.02 * exact * 0.01);
 }
 
@@ -103,7 +118,10 @@ TEST(AddedMass, ResponseIsTheLinearPartOfThePressure) {
   EXPECT_LT(worst, 1e-5 * scale);
   // And the response pushes back: accelerating the circle upward raises the pressure
   // above it relative to below, a downward load −M_a a (M_a > 0).
-  const BodyLoad l = pressure_load(ps, response, 0, scene.bodies[0].model->kinematics().position);
+  std::vector<Vec2> unit_gradient(ps.size(), Vec2::Zero());
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (ps.body[i] == 0) unit_gradient[i] = Vec2(0.0, -1000.0);  // −ρ a of (16)
+  const BodyLoad l = pressure_load(ps, response, unit_gradient, 0.0, 0, scene.bodies[0].model->kinematics().position);
   EXPECT_LT(l.force.y(), 0.0);
 }
 
@@ -118,7 +136,7 @@ TEST(ImplicitCoupling, FirstStepOfALightBodyObeysTheAddedMassEquation) {
   const LoadedCase loaded = load_case(dir.write("circle.yaml", text), {});
   Scene scene = build_scene(loaded);
   ParticleSet& ps = scene.particles;
-  const BodyLoad initial = pressure_load(ps, 0, scene.bodies[0].initial.position);
+  const BodyLoad initial = pressure_load(ps, scene.fluid.wall_surface_offset, 0, scene.bodies[0].initial.position);
   IsphStep fluid(scene.fluid);
   fluid.detect_free_surface(ps);
   FluidBodyCoupling coupling(loaded.config.coupling, scene);

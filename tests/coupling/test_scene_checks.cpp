@@ -69,6 +69,14 @@ TEST(SceneChecks, OverlappingBodiesAreRefusedNamingBoth) {
                    "     position: [0.6, 0.4]}\n",
       "bodies.1.position", 13, "body 'b' overlaps body 'a'"));
 }
+TEST(SceneChecks, BodyThinnerThanOneSpacingIsRefusedWithWallsBehindItsSurface) {
+  // fluid.wall_layout: behind puts the wall particles dx/2 inside the outline (method.md
+  // 15c): a plate 0.015 m thick at dx = 0.02 m has no inside to hold them.
+  TempDir dir;
+  std::string yaml = kTank + "  - {name: plate, shape: {box: {width: 0.3, height: 0.015}}, density: 500, position: [0.5, 0.45]}\n";
+  yaml.replace(yaml.find("  dx: 0.02\n"), 11, "  dx: 0.02\n  wall_layout: behind\n");
+  EXPECT_TRUE(scene_refused(dir, yaml, "bodies.0.shape", 12, "body 'plate': a segment of"));
+}
 TEST(SceneChecks, MotionTableWithTextWhereANumberBelongsIsRefusedNamingTableLine) {
   TempDir dir;
   dir.write("motion.csv", "time,x,y,angle\n0,0.5,0.4,0\n0.1,0.5,oops,0\n");
