@@ -19,7 +19,7 @@ AddedMassReport added_mass_operator(IsphStep& fluid, const ParticleSet& ps, cons
   AddedMassReport out;
   out.matrix = Eigen::MatrixXd::Zero(n, n);
   std::vector<Vec2> unit(ps.size(), Vec2::Zero()), unit_gradient(ps.size(), Vec2::Zero());
-  const double density = fluid.parameters().density, behind = fluid.parameters().wall_surface_offset;
+  const double density = fluid.parameters().density;
   for (std::size_t k = 0; k < free.size(); ++k) {
     const int b = free[k];
     const Vec2 centre = scene_bodies[static_cast<std::size_t>(b)].model->kinematics().position;
@@ -38,7 +38,7 @@ AddedMassReport added_mass_operator(IsphStep& fluid, const ParticleSet& ps, cons
       const Eigen::Index column = static_cast<Eigen::Index>(3 * k) + dof;
       for (std::size_t m = 0; m < free.size(); ++m) {
         const Vec2 cm = scene_bodies[static_cast<std::size_t>(free[m])].model->kinematics().position;
-        const BodyLoad l = pressure_load(ps, response, unit_gradient, behind, free[m], cm);
+        const BodyLoad l = pressure_load(ps, response, unit_gradient, free[m], cm);
         out.matrix.block<3, 1>(static_cast<Eigen::Index>(3 * m), column) << -l.force.x(), -l.force.y(), -l.moment;
       }
     }

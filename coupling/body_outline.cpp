@@ -58,6 +58,7 @@ void add_body_particles(ParticleSet& ps, const std::vector<Vec2>& local_outline,
     ps.area[id] = local.area[i];
     ps.local[id] = local.position[i];
     ps.local_normal[id] = local.normal[i];
+    ps.surface_offset[id] = local.surface_offset[i];
     ps.wall_of[id] = local.wall_of[i] >= 0 ? static_cast<int>(offset) + local.wall_of[i] : -1;
   }
   move_body_particles(ps, index, pose);

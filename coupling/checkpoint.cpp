@@ -13,7 +13,8 @@ void check_particles(const ParticleSet& ps, std::size_t body_count) {
   const bool same_length = ps.velocity.size() == n && ps.pressure.size() == n && ps.kind.size() == n &&
                            ps.body.size() == n && ps.free_surface.size() == n && ps.pressure_gradient.size() == n &&
                            ps.normal.size() == n && ps.area.size() == n && ps.acceleration.size() == n &&
-                           ps.wall_of.size() == n && ps.local.size() == n && ps.local_normal.size() == n;
+                           ps.wall_of.size() == n && ps.local.size() == n && ps.local_normal.size() == n &&
+                           ps.surface_offset.size() == n;
   if (!same_length) throw std::invalid_argument("checkpoint: particle fields of different lengths");
   for (std::size_t i = 0; i < n; ++i) {
     if (static_cast<int>(ps.kind[i]) > static_cast<int>(Kind::body_dummy))

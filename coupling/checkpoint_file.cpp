@@ -107,6 +107,7 @@ void write_particles(H5::Group g, const ParticleSet& ps) {
   put_ints(g, "wall_of", ps.wall_of);
   put(g, "local", ps.local);
   put(g, "local_normal", ps.local_normal);
+  put(g, "surface_offset", ps.surface_offset);
 }
 
 void write_run(H5::Group g, const RunState& r, const PhaseTimes& times) {
@@ -327,6 +328,9 @@ ParticleSet read_particles(const Reader& in, const H5::Group& g) {
   for (std::int64_t w : in.ints(g, "wall_of", at + "wall_of")) ps.wall_of.push_back(static_cast<int>(w));
   ps.local = in.vectors(g, "local", at + "local");
   ps.local_normal = in.vectors(g, "local_normal", at + "local_normal");
+  // Written since fluid.wall_layout (method.md 15c); before it every wall stood on its surface.
+  ps.surface_offset = has(g, "surface_offset") ? in.vectors(g, "surface_offset", at + "surface_offset")
+                                               : std::vector<Vec2>(ps.position.size(), Vec2::Zero());
   return ps;
 }
 

@@ -33,8 +33,7 @@ FluidBodyCoupling::FluidBodyCoupling(const CouplingConfig& config, Scene& scene)
     : config_(config), scene_(scene), bodies_(scene.bodies, scene.world.get(), scene.fluid.gravity) {
   loads_.resize(scene.bodies.size());
   for (std::size_t b = 0; b < scene.bodies.size(); ++b)
-    loads_[b] = pressure_load(scene.particles, scene.fluid.wall_surface_offset, static_cast<int>(b),
-                              scene.bodies[b].initial.position);
+    loads_[b] = pressure_load(scene.particles, static_cast<int>(b), scene.bodies[b].initial.position);
   last_acceleration_ = bodies_.accelerations();
   last_change_ = Eigen::VectorXd::Zero(bodies_.dofs());
 }
@@ -99,7 +98,7 @@ void FluidBodyCoupling::read_loads(const IsphStep& fluid, const ParticleSet& ps)
   fluid.body_wall_traction(ps, traction_);
   for (std::size_t b = 0; b < scene_.bodies.size(); ++b) {
     const Vec2 centre = scene_.bodies[b].model->kinematics().position;
-    const BodyLoad p = pressure_load(ps, fluid.parameters().wall_surface_offset, static_cast<int>(b), centre);
+    const BodyLoad p = pressure_load(ps, static_cast<int>(b), centre);
     const BodyLoad v = viscous_load(ps, traction_, static_cast<int>(b), centre);
     loads_[b] = BodyLoad{p.force + v.force, p.moment + v.moment};
   }

@@ -9,21 +9,20 @@
 
 namespace isphbs {
 
-BodyLoad pressure_load(const ParticleSet& ps, double behind, int index, const Vec2& centre) {
-  return pressure_load(ps, ps.pressure, ps.pressure_gradient, behind, index, centre);
+BodyLoad pressure_load(const ParticleSet& ps, int index, const Vec2& centre) {
+  return pressure_load(ps, ps.pressure, ps.pressure_gradient, index, centre);
 }
 
 BodyLoad pressure_load(const ParticleSet& ps, std::span<const double> pressure, std::span<const Vec2> wall_gradient,
-                       double behind, int index, const Vec2& centre) {
+                       int index, const Vec2& centre) {
   BodyLoad load;
   for (std::size_t i = 0; i < ps.size(); ++i) {
     if (ps.body[i] != index || ps.kind[i] != Kind::body_wall) continue;
-    // Eq. (21b). The force acts at the surface point xᵢ + b nᵢ, but b nᵢ × fᵢ = 0: the
-    // moment arm is the particle's own.
-    const double surface_pressure = pressure[i] + behind * ps.normal[i].dot(wall_gradient[i]);
+    const Vec2 surface = ps.surface_point(i);  // eq. (21b)
+    const double surface_pressure = pressure[i] + (surface - ps.position[i]).dot(wall_gradient[i]);
     const Vec2 f = -surface_pressure * ps.area[i] * ps.normal[i];
     load.force += f;
-    load.moment += cross(ps.position[i] - centre, f);
+    load.moment += cross(surface - centre, f);
   }
   return load;
 }

@@ -11,17 +11,17 @@
 
 namespace isphbs {
 
-/// Hydrodynamic load on body `index`: F = Σ −Pˢᵢ nᵢ ΔSᵢ, M = Σ (rᵢ − r_c) × fᵢ about the
-/// centre of mass (eq. 21, pressure part; viscous_load adds the rest), with
-/// Pˢᵢ = Pᵢ + b nᵢ·∇Pᵢ the wall particle's pressure carried along its imposed gradient
-/// (16) to the surface `behind` = b in front of it (21b; FluidParameters::wall_surface_offset).
-BodyLoad pressure_load(const ParticleSet& particles, double behind, int index, const Vec2& centre);
+/// Hydrodynamic load on body `index`: F = Σ −Pˢᵢ nᵢ ΔSᵢ, M = Σ (xˢᵢ − x_c) × fᵢ about the
+/// centre of mass (eq. 21, pressure part; viscous_load adds the rest), at the surface points
+/// xˢᵢ the wall particles stand for, Pˢᵢ = Pᵢ + (xˢᵢ − xᵢ)·∇Pᵢ the wall pressure carried
+/// there along its imposed gradient (16) (eq. 21b; xˢᵢ = xᵢ in the surface layout).
+BodyLoad pressure_load(const ParticleSet& particles, int index, const Vec2& centre);
 /// The viscous part Σ tᵢ ΔSᵢ of the load (eq. 21), tractions tᵢ per particle, about `centre`.
 BodyLoad viscous_load(const ParticleSet& particles, std::span<const Vec2> traction, int index, const Vec2& centre);
 /// The same for a pressure field and wall gradients other than the particles' own (one
 /// value per particle): the added-mass operator's responses to a unit acceleration.
 BodyLoad pressure_load(const ParticleSet& particles, std::span<const double> pressure,
-                       std::span<const Vec2> wall_gradient, double behind, int index, const Vec2& centre);
+                       std::span<const Vec2> wall_gradient, int index, const Vec2& centre);
 
 /// Free-surface elevation at x relative to `still_level`: the highest point of the vertical
 /// line through x where the kernel sum σ(y) = Σⱼ V W(|(x, y) − xⱼ|) reaches half the

@@ -148,7 +148,7 @@ void IsphStep::mark_contact(const ParticleSet& ps, std::span<const Vec2> x) {
     if (!is_wall(ps.kind[i])) continue;
     // Measured from the surface point the particle stands for (eq. 15c), so that the
     // contact distance (19) means the same in either wall layout.
-    const Vec2 surface = x[i] + params_.wall_surface_offset * ps.normal[i];
+    const Vec2 surface = ps.surface_point(i);
     bool wet = false;
     for (int j : neighbours_.of(i)) {
       const auto js = static_cast<std::size_t>(j);

@@ -18,6 +18,7 @@ std::size_t ParticleSet::add(Kind k, const Vec2& x) {
   wall_of.push_back(-1);
   local.push_back(Vec2::Zero());
   local_normal.push_back(Vec2::Zero());
+  surface_offset.push_back(Vec2::Zero());
   return position.size() - 1;
 }
 
@@ -47,6 +48,7 @@ void ParticleSet::reorder(std::span<const std::size_t> order) {
   permute(wall_of, order);
   permute(local, order);
   permute(local_normal, order);
+  permute(surface_offset, order);
   for (int& w : wall_of)
     if (w >= 0) w = new_index[static_cast<std::size_t>(w)];
 }

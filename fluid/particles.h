@@ -35,6 +35,10 @@ struct ParticleSet {
   std::vector<int> wall_of;         ///< dummy → index of the wall particle it extrapolates from
   std::vector<Vec2> local;          ///< body-frame position (body particles), for rigid motion
   std::vector<Vec2> local_normal;   ///< body-frame normal (body wall particles)
+  /// Wall particles: the surface point the particle stands for, relative to it, as
+  /// components (along n, along n⊥ = (−n_y, n_x)) of its own normal's frame, so that it
+  /// turns with the normal (eq. 15c); zero when the particle is on the surface.
+  std::vector<Vec2> surface_offset;
 
   std::size_t size() const { return position.size(); }
 
@@ -47,6 +51,12 @@ struct ParticleSet {
   void reorder(std::span<const std::size_t> order);
 
   std::size_t count(Kind k) const;
+
+  /// The surface point wall particle i stands for (eq. 15c).
+  Vec2 surface_point(std::size_t i) const {
+    const Vec2 n = normal[i];
+    return position[i] + surface_offset[i].x() * n + surface_offset[i].y() * Vec2(-n.y(), n.x());
+  }
 };
 
 }  // namespace isphbs

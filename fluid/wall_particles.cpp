@@ -135,10 +135,12 @@ std::size_t add_wall_particles(ParticleSet& ps, const WallSpec& wall, double dx,
 
   // Wall particles: vertices get the bisector normal and half of each adjacent length.
   PointHash hash(dx);
-  auto add_wall = [&](const Vec2& x, const Vec2& n, double area) {
+  auto add_wall = [&](const Vec2& x, const Vec2& n, double area, const Vec2& surface_point) {
     const std::size_t id = ps.add(wall.wall_kind, x);
     ps.normal[id] = n;
     ps.area[id] = area;
+    const Vec2 d = surface_point - x;
+    ps.surface_offset[id] = Vec2(d.dot(n), d.dot(Vec2(-n.y(), n.x())));
     ps.body[id] = wall.body;
     hash.insert(x, id);
   };
@@ -157,9 +159,14 @@ std::size_t add_wall_particles(ParticleSet& ps, const WallSpec& wall, double dx,
       n0 = area_vector.normalized();
       area0 = area_vector.norm();
     }
-    add_wall(a, n0, area0);
-    for (int k = 1; k < gaps[s]; ++k) add_wall(a + (b - a) * (double(k) / gaps[s]), seg_normal[s], share[s]);
-    if (!wall.closed && s + 1 == segments) add_wall(b, seg_normal[s], 0.5 * share[s]);
+    // Each particle stands for the point of the surface segment at the same fraction.
+    const Vec2 sa = surface[s], sb = surface[(s + 1) % nv];
+    add_wall(a, n0, area0, sa);
+    for (int k = 1; k < gaps[s]; ++k) {
+      const double f = double(k) / gaps[s];
+      add_wall(a + (b - a) * f, seg_normal[s], share[s], sa + (sb - sa) * f);
+    }
+    if (!wall.closed && s + 1 == segments) add_wall(b, seg_normal[s], 0.5 * share[s], sb);
   }
   const std::size_t walls_end = ps.size();
   if (wall.closed && wall.behind > 0.0) {

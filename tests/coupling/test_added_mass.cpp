@@ -121,7 +121,7 @@ TEST(AddedMass, ResponseIsTheLinearPartOfThePressure) {
   std::vector<Vec2> unit_gradient(ps.size(), Vec2::Zero());
   for (std::size_t i = 0; i < ps.size(); ++i)
     if (ps.body[i] == 0) unit_gradient[i] = Vec2(0.0, -1000.0);  // −ρ a of (16)
-  const BodyLoad l = pressure_load(ps, response, unit_gradient, 0.0, 0, scene.bodies[0].model->kinematics().position);
+  const BodyLoad l = pressure_load(ps, response, unit_gradient, 0, scene.bodies[0].model->kinematics().position);
   EXPECT_LT(l.force.y(), 0.0);
 }
 
@@ -136,7 +136,7 @@ TEST(ImplicitCoupling, FirstStepOfALightBodyObeysTheAddedMassEquation) {
   const LoadedCase loaded = load_case(dir.write("circle.yaml", text), {});
   Scene scene = build_scene(loaded);
   ParticleSet& ps = scene.particles;
-  const BodyLoad initial = pressure_load(ps, scene.fluid.wall_surface_offset, 0, scene.bodies[0].initial.position);
+  const BodyLoad initial = pressure_load(ps, 0, scene.bodies[0].initial.position);
   IsphStep fluid(scene.fluid);
   fluid.detect_free_surface(ps);
   FluidBodyCoupling coupling(loaded.config.coupling, scene);

@@ -99,14 +99,16 @@ BodyLoad hydrostatic_load(const BodyShape& shape, double behind) {
     ps.pressure[i] = kRho * kG * (1.0 - ps.position[i].y());
     ps.pressure_gradient[i] = Vec2(0.0, -kRho * kG);
   }
-  return pressure_load(ps, behind, 0, pose.position);
+  return pressure_load(ps, 0, pose.position);
 }
 
 TEST(WallLayout, BehindTheSurfaceABodyFeelsTheBuoyancyOfItsOutline) {
-  // Issue #3: buoyancy equals the displaced weight within 0.5 %. The pressure carried from
-  // the wall particles to the outline (21b) over the outline's own surface lengths gives
-  // it; the residue is the vertices, whose pressure is carried along their normal rather
-  // than to the vertex itself (a box: 0.2 % estimated). No net side force or moment.
+  // Issue #3 asks buoyancy = displaced weight within 0.5 %. Each wall particle carries its
+  // pressure to the point of the outline it stands for (21b), vertices to the vertex, with
+  // the outline's own surface lengths: on every side that is the trapezoidal rule, exact
+  // for the linear hydrostatic pressure, so the load is the polygon's ρgA to round-off.
+  // Placed at the particles instead, the sides' lever arms shrink by dx/L: a box heeled 15°
+  // then lost 9 % of its righting moment (docs/validation.md, Session 9).
   BodyShape box;
   box.type = BodyShape::Type::box;
   box.width = 0.3;
@@ -118,7 +120,7 @@ TEST(WallLayout, BehindTheSurfaceABodyFeelsTheBuoyancyOfItsOutline) {
     const std::vector<Vec2> outline = body_outline(shape, kDx, 0.5 * kDx);
     const double weight = kRho * kG * signed_area(outline);
     const BodyLoad load = hydrostatic_load(shape, 0.5 * kDx);
-    EXPECT_NEAR(load.force.y(), weight, 0.005 * weight);
+    EXPECT_NEAR(load.force.y(), weight, 1e-9 * weight);
     EXPECT_NEAR(load.force.x(), 0.0, 1e-9 * weight);
     EXPECT_NEAR(load.moment, 0.0, 1e-9 * weight);
   }
