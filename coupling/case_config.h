@@ -55,7 +55,9 @@ struct FluidConfig {
   double density_relaxation = 0.0;
   std::string wall_layout = "surface";  ///< surface | behind: wall particles dx/2 behind the surface (method.md 15c)
   double pressure_floor = 0.0;          ///< tension cut-off, Pa
-  double wall_row_quality = 0.2;        ///< q below which a wall row is extrapolated (method.md 16b–16c)
+  /// q below which a wall row is extrapolated (method.md 16b–16c); absent: 0.2, or 0.4 with
+  /// wall_layout: behind (see fluid_parameters()).
+  std::optional<double> wall_row_quality;
   SolverConfig solver;
   std::vector<FluidBlock> blocks;
 };

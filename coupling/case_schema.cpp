@@ -114,7 +114,8 @@ MapSpec fluid_keys() {
             "tension cut-off: PPE pressures below it are raised to it")
           .range(at_most(0.0)),
       field("wall_row_quality", &F::wall_row_quality, "-",
-            "SFDI wall rows of lower quality sum(c)/sum|c| are replaced by the extrapolation (method 16b-16c)")
+            "SFDI wall rows of lower quality sum(c)/sum|c| are replaced by the extrapolation (method 16b-16c); "
+            "absent: 0.2, or 0.4 with wall_layout: behind")
           .range(between(0.0, 1.0)),
       section("solver", &F::solver, solver_keys(), "pressure Poisson solver"),
       section("blocks", &F::blocks, fluid_block_keys(),

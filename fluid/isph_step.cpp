@@ -162,8 +162,18 @@ void IsphStep::mark_contact(const ParticleSet& ps, std::span<const Vec2> x) {
     if (is_dummy(ps.kind[i])) active_[i] = ps.wall_of[i] >= 0 && active_[static_cast<std::size_t>(ps.wall_of[i])];
 }
 
-void IsphStep::mark_free_surface(ParticleSet& ps, std::span<const Vec2> x) {
+void IsphStep::mark_free_surface(ParticleSet& ps, std::span<const Vec2> positions) {
   const std::size_t n = ps.size();
+  // With the wall line behind the surface (15c) the solids are seen where their surface
+  // is, moved forward by b along their wall's normal, so that (14)–(14b) read the support
+  // they read in the surface layout: a lattice clipped by an inclined hull leaves up to
+  // 1.4 dx to its surface, 1.9 dx to the wall line, and ∇·r there fell below the threshold
+  // (a box heeled 5° got P = 0 rows under its bottom and blew up).
+  std::span<const Vec2> x = positions;
+  if (params_.wall_surface_offset > 0.0) {
+    matter_centres(ps, positions, -params_.wall_surface_offset, surface_view_);
+    x = surface_view_;
+  }
   const auto active = [&](int j) { return active_[static_cast<std::size_t>(j)] != 0; };
   surface_normal_.assign(n, Vec2::Zero());
   const double volume = params_.volume();
@@ -444,7 +454,7 @@ void IsphStep::shift(ParticleSet& ps, double dt) {
   // Solids counted where their matter is (eq. 6b), so that the fluid keeps its distance
   // from a wall instead of being pushed a further dx/2 off it; at offset 0, where they stand.
   const double wall_offset = params_.shifting_wall_offset * params_.dx;
-  if (wall_offset > 0.0) matter_centres(ps, wall_offset, matter_centre_);
+  if (wall_offset > 0.0) matter_centres(ps, ps.position, wall_offset, matter_centre_);
   const std::span<const Vec2> centres = wall_offset > 0.0 ? std::span<const Vec2>(matter_centre_) : x;
   grad_c_.resize(n);
 #pragma omp parallel for schedule(static)
@@ -512,6 +522,7 @@ StepMemory IsphStep::memory_use() const {
   StepMemory m;
   m.neighbours = grid_.memory_bytes() + bytes(neighbours_.offset) + bytes(neighbours_.index);
   m.work_arrays = bytes(x_star_) + bytes(u_star_) + bytes(surface_normal_) + bytes(grad_c_) + bytes(wall_gradient_) +
+                  bytes(matter_centre_) + bytes(surface_view_) +
                   bytes(wall_acceleration_used_) + bytes(gradient_change_) + bytes(divergence_) + bytes(density_ratio_) +
                   bytes(moment_) + bytes(correction_) + bytes(active_);
   const SparseMatrixR& a = ppe_.matrix;

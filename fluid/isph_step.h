@@ -115,7 +115,7 @@ class IsphStep {
   double sigma0_ = 0.0;
   double dt_ = 0.0;  ///< of the step begun
   // Work arrays kept across steps so the hot loop does not allocate.
-  std::vector<Vec2> x_star_, u_star_, surface_normal_, grad_c_, wall_gradient_, matter_centre_;
+  std::vector<Vec2> x_star_, u_star_, surface_normal_, grad_c_, wall_gradient_, matter_centre_, surface_view_;
   std::vector<Vec2> wall_acceleration_used_, gradient_change_;
   std::vector<double> divergence_, density_ratio_;
   std::vector<SfdiMoment> moment_;

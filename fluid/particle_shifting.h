@@ -14,11 +14,12 @@ namespace isphbs {
 inline constexpr double shifting_anti_clustering = 0.2;
 
 /// Where the matter each particle stands for is centred, eq. (6b): a fluid particle at its
-/// position; a wall particle and its dummies `offset` behind theirs, along the normal of
+/// position x; a wall particle and its dummies `offset` behind theirs, along the normal of
 /// their wall particle. A wall particle sits on the wall's surface and its dummies at whole
 /// spacings behind it, while the fluid lattice starts dx/2 in front of it; offset = dx/2
-/// continues the fluid lattice through a flat wall.
-void matter_centres(const ParticleSet& ps, double offset, std::vector<Vec2>& centres);
+/// continues the fluid lattice through a flat wall. A negative offset moves the solids
+/// forward: the free-surface test sees walls that stand behind their surface (15c) there.
+void matter_centres(const ParticleSet& ps, std::span<const Vec2> x, double offset, std::vector<Vec2>& centres);
 
 /// ∇Cᵢ = Σⱼ Vⱼ (1 + R (Wᵢⱼ/W(dx))⁴) ∇ᵢWᵢⱼ over the neighbours `use` accepts, with
 /// rᵢⱼ = xᵢ − centreⱼ (eq. 6).

@@ -42,7 +42,7 @@ struct Floor {
   /// dx·∇C of fluid row `row` of the middle column with the solids counted `offset`·dx behind.
   Vec2 scaled_gradient(double offset, int row) const {
     std::vector<Vec2> centres;
-    matter_centres(ps, offset * params.dx, centres);
+    matter_centres(ps, ps.position, offset * params.dx, centres);
     const std::size_t i = middle[static_cast<std::size_t>(row)];
     return params.dx * shifting_concentration_gradient(ps.position[i], centres, neighbours.of(i), params.kernel,
                                                         params.volume(), params.kernel.value(params.dx),
