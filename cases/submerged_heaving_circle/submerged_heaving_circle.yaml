@@ -8,12 +8,17 @@ description: >
   buoyancy rho g pi R^2 = 197.2 N/m (the mean second-order force is about rho (A omega)^2 R
   = 2 N/m, 1 %); its oscillating part is the added-mass force, m_a A omega^2 with
   m_a = rho pi R^2 = 20.1 kg/m in unbounded fluid (the floor and the surface, 1.5 R away,
-  change it). KNOWN GAP: at dx = 0.02 the run stops at t = 1.86 s (fluid at the circle loses
-  contact, P = 0 at 1 700 Pa depth); tests/regression/test_cases.cpp holds the disabled test
-  that asserts the three statements above over 4 periods.
+  change it). The fluid settings are those of a moving body that keeps its contact
+  (docs/validation.md, "Moving bodies", Session 9): wall particles dx/2 behind the surface,
+  where they continue the fluid lattice (fluid.wall_layout), density relaxation, which that
+  layout makes neutral in still water, and the wave flumes' numerical viscosity. With the
+  defaults the fluid loses contact with the circle and the run stops at t = 1.86 s.
 time: {end: 4.0, output_interval: 0.02}
 fluid:
   dx: 0.02
+  wall_layout: behind
+  density_relaxation: 0.01
+  viscosity: 3.0e-4
   blocks:
     - box: {min: [0.0, 0.0], max: [4.0, 0.4]}
 walls:

@@ -119,11 +119,12 @@ TEST(DamBreak, DISABLED_ColumnFollowsConvergedVofTo0p4s) {
 /// Fully submerged circle in prescribed heave (cases/submerged_heaving_circle): the flow is
 /// symmetric, so fx = 0, and over whole periods the vertical load averages to the buoyancy
 /// ρgπR² = 197.2 N/m — the mean second-order force is ≈ ρ(Aω)²R = 2 N/m (1 %), so 3 %; fx
-/// within 5 % of the buoyancy at every output (1 % is measured before the breakdown below).
-/// The first period is left out of the mean: the body starts impulsively at Aω.
-// DISABLED — known gap (docs/validation.md, "Moving bodies", Session 8): the fluid loses
-// contact with the moving wall and the run stops at t = 1.86 s; enable when it passes.
-TEST(SubmergedHeavingCircle, DISABLED_SymmetricLoadsAndMeanBuoyancyOver4Periods) {
+/// within 5 % of the buoyancy at every output (measured: 3.7 % at the impulsive start, then
+/// within 1.4 %). The first period is left out of the mean: the body starts impulsively at
+/// Aω. The circle's polygon (22 sides at R/dx = 4) has 1.4 % less area than the circle; that
+/// is part of what the 3 % must hold. With the default wall layout the fluid loses contact
+/// with the moving wall and the run stops at t = 1.86 s (docs/validation.md, "Moving bodies").
+TEST(SubmergedHeavingCircle, SymmetricLoadsAndMeanBuoyancyOver4Periods) {
   const json s = run_case("cases/submerged_heaving_circle/submerged_heaving_circle.yaml", "submerged_heaving_circle",
                           "--threads 2");
   ASSERT_EQ(s["status"], "ok");

@@ -21,19 +21,19 @@ double mean_over(const BodySeries& s, const std::string& column, double t0, doub
   return n > 0 ? sum / n : NAN;
 }
 
-TEST(Hydrostatics, HeeledBoxFeelsTheMetacentricRightingMoment) {
-  // A fixed 0.3 × 0.2 m box at its draft T = 0.1 m, heeled 5°: a wall-sided body has
-  // GZ = sin θ (GM + BM tan²θ / 2), GM = T/2 + B²/(12T) − H/2 = 0.025 m, so
-  // M = −ρ g B T GZ = −0.6488 N·m/m and the buoyancy is ρ g B T = 294.3 N/m exactly.
-  // The moment is 2 % of the buoyancy times the half-width: it is the difference of the
-  // two sides' pressure moments, and the particle quadrature of a pressure that is linear
-  // below the water line and zero above it is off by O(ρ g dx² B) at the two water lines
-  // (≈ 3 % of M at dx = 0.01). Time mean over 0.1–0.3 s (the free surface beside the hull
-  // flickers between particle layers): moment within 5 %, buoyancy within 0.5 % (issue
-  // #3), horizontal force within 0.5 % of the buoyancy.
-  const json s = run_case("cases/tilted_box_moment/tilted_box_moment.yaml", "tilted_box_moment", "--threads 2");
+/// A fixed 0.3 × 0.2 m box at its draft T = 0.1 m, heeled 5°: a wall-sided body has
+/// GZ = sin θ (GM + BM tan²θ / 2), GM = T/2 + B²/(12T) − H/2 = 0.025 m, so
+/// M = −ρ g B T GZ = −0.6488 N·m/m and the buoyancy is ρ g B T = 294.3 N/m exactly.
+/// The moment is 2 % of the buoyancy times the half-width: it is the difference of the
+/// two sides' pressure moments, and the particle quadrature of a pressure that is linear
+/// below the water line and zero above it is off by O(ρ g dx² B) at the two water lines
+/// (≈ 3 % of M at dx = 0.01). Time mean over 0.1–0.3 s (the free surface beside the hull
+/// flickers between particle layers): moment within 5 %, buoyancy within 0.5 % (issue
+/// #3), horizontal force within 0.5 % of the buoyancy.
+void expect_heeled_box_hydrostatics(const std::string& run_name, const std::string& settings) {
+  const json s = run_case("cases/tilted_box_moment/tilted_box_moment.yaml", run_name, "--threads 2" + settings);
   ASSERT_EQ(s["status"], "ok");
-  const BodySeries b = read_body_series(run_dir("tilted_box_moment") / "bodies.csv", "box");
+  const BodySeries b = read_body_series(run_dir(run_name) / "bodies.csv", "box");
   const double theta = 5.0 * std::numbers::pi / 180.0, tt = 0.1, bb = 0.3;
   const double bm = bb * bb / (12.0 * tt), gm = tt / 2 + bm - 0.1;
   const double gz = std::sin(theta) * (gm + 0.5 * bm * std::tan(theta) * std::tan(theta));
@@ -42,6 +42,18 @@ TEST(Hydrostatics, HeeledBoxFeelsTheMetacentricRightingMoment) {
   EXPECT_NEAR(mean_over(b, "mz", 0.1, 0.3), moment, 0.05 * std::abs(moment));
   EXPECT_NEAR(mean_over(b, "fy", 0.1, 0.3), buoyancy, 5e-3 * buoyancy);
   EXPECT_NEAR(mean_over(b, "fx", 0.1, 0.3), 0.0, 5e-3 * buoyancy);
+}
+
+TEST(Hydrostatics, HeeledBoxFeelsTheMetacentricRightingMoment) {
+  expect_heeled_box_hydrostatics("tilted_box_moment", "");
+}
+
+TEST(Hydrostatics, HeeledBoxFeelsTheMetacentricRightingMomentWithWallsBehindTheSurface) {
+  // The same references with the wall particles dx/2 inside the hull (method.md 15c): the
+  // loads carry the wall pressure to the points of the hull it stands for (21b), and the
+  // free-surface test sees the hull there (14); without the latter the fluid under the
+  // heeled bottom read as free surface and the run blew up.
+  expect_heeled_box_hydrostatics("tilted_box_moment_behind", " --set fluid.wall_layout=behind");
 }
 
 TEST(Hydrostatics, FreeBoxAtItsDraftStaysPutFor4s) {
