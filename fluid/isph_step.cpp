@@ -162,18 +162,17 @@ void IsphStep::mark_contact(const ParticleSet& ps, std::span<const Vec2> x) {
     if (is_dummy(ps.kind[i])) active_[i] = ps.wall_of[i] >= 0 && active_[static_cast<std::size_t>(ps.wall_of[i])];
 }
 
-void IsphStep::mark_free_surface(ParticleSet& ps, std::span<const Vec2> positions) {
+void IsphStep::mark_free_surface(ParticleSet& ps, std::span<const Vec2> x) {
   const std::size_t n = ps.size();
-  // With the wall line behind the surface (15c) the solids are seen where their surface
-  // is, moved forward by b along their wall's normal, so that (14)–(14b) read the support
-  // they read in the surface layout: a lattice clipped by an inclined hull leaves up to
-  // 1.4 dx to its surface, 1.9 dx to the wall line, and ∇·r there fell below the threshold
-  // (a box heeled 5° got P = 0 rows under its bottom and blew up).
-  std::span<const Vec2> x = positions;
-  if (params_.wall_surface_offset > 0.0) {
-    matter_centres(ps, positions, -params_.wall_surface_offset, surface_view_);
-    x = surface_view_;
-  }
+  // With the wall line behind the surface (15c) ∇·r is also read with the solids seen where
+  // their surface is, moved forward by b along their wall's normal, and the larger value
+  // counts: a lattice clipped by an inclined hull leaves up to 1.4 dx to its surface, 1.9 dx
+  // to the wall line, where ∇·r fell below the threshold (a box heeled 5° got P = 0 rows
+  // under its bottom and blew up), while beside a wall on the lattice the particles' own
+  // positions read the full support (with the solids seen at the surface alone the
+  // heaving box's water line broke down at 3.1 s instead of running 10 s).
+  const bool behind = params_.wall_surface_offset > 0.0;
+  if (behind) matter_centres(ps, x, -params_.wall_surface_offset, surface_view_);
   const auto active = [&](int j) { return active_[static_cast<std::size_t>(j)] != 0; };
   surface_normal_.assign(n, Vec2::Zero());
   const double volume = params_.volume();
@@ -183,7 +182,9 @@ void IsphStep::mark_free_surface(ParticleSet& ps, std::span<const Vec2> position
     if (!is_fluid(ps.kind[i])) continue;
     const auto nbrs = neighbours_.of(i);
     // Eq. (14): a truncated support has ∇·r well below its full value of 2.
-    const double div_r = position_divergence(i, x, nbrs, params_.kernel, volume, active);
+    double div_r = position_divergence(i, x, nbrs, params_.kernel, volume, active);
+    if (behind && div_r < free_surface_candidate)
+      div_r = std::max(div_r, position_divergence(i, surface_view_, nbrs, params_.kernel, volume, active));
     if (div_r >= free_surface_candidate) continue;
     // The outward normal: the surface is an isobar, so −∇P/|∇P| of the last step where
     // the pressure has a clear gradient (exact in a still tank); else −∇C/|∇C|.
