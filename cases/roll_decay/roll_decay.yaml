@@ -9,9 +9,18 @@ description: >
   a box rolling about its centre of mass lengthens it by a few per cent). 15 degrees is
   beyond the linear range: the waterline reaches 0.04 m up and down the sides.
   The box must return towards upright (angle 0) and drift neither up nor down.
+  The fluid settings are those of a moving body that keeps its contact (docs/validation.md,
+  "Moving bodies", Session 9): wall particles dx/2 behind the surface (fluid.wall_layout,
+  which also raises the default wall_row_quality to 0.4), density relaxation, which that
+  layout makes neutral beside the flat tank, and the wave flumes' numerical viscosity. With
+  the defaults the run stops at t = 1.73 s; with these it decays 15 -> -11.1 -> 7.4 -> -5.3
+  degrees in its 3 s, at a period of 1.65 s.
 time: {end: 3.0, output_interval: 0.02}
 fluid:
   dx: 0.01
+  wall_layout: behind
+  density_relaxation: 0.01
+  viscosity: 3.0e-4
   blocks:
     - box: {min: [0.0, 0.0], max: [1.5, 0.4]}
 walls:
