@@ -5,12 +5,19 @@ description: >
   relaxation inlet, absorbed at the far end, for 100 wave periods at a coarse dx = 0.04 m
   (d/dx = 10). Must run to the end without a blow-up, with a fluid-area drift below 0.5 %
   and flat memory (docs/validation.md, "Soak"). Long: not part of the default tests.
-  Status (session 3): NOT met - the run stops at t = 5.9 s (coupling watch), the flow
-  breaking down beside the box's bottom corners, the defect of the light box.
+  Status (session 9): NOT met - the run stops at t = 82.3 s (coupling watch), 68 of the 100
+  periods. With the seed's wall layout and water's viscosity it stopped at 5.7-6.3 s, the
+  flow breaking down beside the box's bottom corners; the settings below (wall particles
+  dx/2 behind the surface, density relaxation, the wave flumes' numerical viscosity, wall
+  rows below quality 0.6 extrapolated) are those that hold a moving body's contact
+  (docs/validation.md, "Moving bodies", Session 9).
 time: {end: 120.0, cfl: 0.2, dt_max: 4.0e-3, output_interval: 0.5}
 fluid:
   dx: 0.04
-  viscosity: 1.0e-6
+  viscosity: 3.0e-4
+  wall_layout: behind
+  density_relaxation: 0.01
+  wall_row_quality: 0.6
   still_water_level: 0.4
   solver: {method: bicgstab, preconditioner: jacobi, tolerance: 1.0e-6, max_iterations: 1000}
   blocks:

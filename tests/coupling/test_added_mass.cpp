@@ -41,7 +41,7 @@ struct Measured {
   double mass = 0.0;
 };
 
-Measured measure_added_mass(double dx, const char* wall_layout = "surface") {
+Measured measure_added_mass(double dx, const char* wall_layout) {
   TempDir dir;
   const LoadedCase loaded = load_case(dir.write("circle.yaml", submerged_circle(dx, "rigid", wall_layout)), {});
   Scene scene = build_scene(loaded);
@@ -54,38 +54,33 @@ Measured measure_added_mass(double dx, const char* wall_layout = "surface") {
   return {am.matrix, scene.bodies[0].model->mass_properties().mass};
 }
 
-TEST(AddedMass, SubmergedCircleHasTheDisplacedMassInBothDirections) {
-  // Potential flow: a circular cylinder accelerating in unbounded fluid carries the added
-  // mass ρπR² (Newman, Marine Hydrodynamics §4.13), the same in x and y, with no cross
-  // terms and no rotational part. Here the nearest boundary is 3R away: the images of the
-  // free surface (P = 0, lowers M_a) and of the floor and walls (Neumann, raise it) are 6R
-  // and more away and nearly cancel (±(R/2d)² ≈ 1 % each). What is left is the discretised
-  // boundary: measured M_a,yy/ρπR² = 1.20, 1.08, 1.06 at R/dx = 4, 8, 16, converging.
-  // At R/dx = 8 the check is 12 % on the diagonal. The off-diagonal terms of a symmetric
-  // body vanish up to the lattice (measured < 1 %, checked to 2 % of the diagonal).
-  const Measured m = measure_added_mass(0.0125);
+/// Potential flow: a circular cylinder accelerating in unbounded fluid carries the added
+/// mass ρπR² (Newman, Marine Hydrodynamics §4.13), the same in x and y, with no cross
+/// terms and no rotational part. Here the nearest boundary is 3R away: the images of the
+/// free surface (P = 0, lowers M_a) and of the floor and walls (Neumann, raise it) are 6R
+/// and more away and nearly cancel (±(R/2d)² ≈ 1 % each). What is left is the discretised
+/// boundary: measured M_a,yy/ρπR² = 1.20, 1.08, 1.06 at R/dx = 4, 8, 16, converging.
+/// At R/dx = 8 the check is 12 % on the diagonal. The off-diagonal terms of a symmetric
+/// body vanish up to the lattice (measured < 1 %, checked to 2 % of the diagonal). A circle
+/// turning about its centre pushes no fluid: no added inertia beyond round-off of the
+/// polygon (a 2 % share of ρπR²·R², the rotational scale).
+void expect_displaced_mass_of_the_circle(const char* wall_layout) {
+  const Measured m = measure_added_mass(0.0125, wall_layout);
   const double exact = 1000.0 * std::numbers::pi * 0.01;
   EXPECT_NEAR(m.added_mass(0, 0), exact, 0.12 * exact);
   EXPECT_NEAR(m.added_mass(1, 1), exact, 0.12 * exact);
   EXPECT_NEAR(m.added_mass(0, 1), 0.0, 0.02 * exact);
   EXPECT_NEAR(m.added_mass(1, 0), 0.0, 0.02 * exact);
-  // A circle turning about its centre pushes no fluid: no added inertia beyond round-off of
-  // the polygon (a 2 % share of ρπR²·R², the rotational scale).
   EXPECT_NEAR(m.added_mass(2, 2), 0.0, 0.02 * exact * 0.01);
 }
 
+TEST(AddedMass, SubmergedCircleHasTheDisplacedMassInBothDirections) { expect_displaced_mass_of_the_circle("surface"); }
+
 TEST(AddedMass, WallsBehindTheSurfaceGiveTheDisplacedMassToo) {
-  // The same potential-flow reference and tolerances as above, with the wall particles dx/2
-  // inside the circle (method.md 15c): the response is carried to the outline along the
-  // imposed gradient's response −ρa (21b), so M_a is the outline's, not the smaller circle's
-  // of the wall line (whose ρπr² is 12 % less at R/dx = 8).
-  const Measured m = measure_added_mass(0.0125, "behind");
-  const double exact = 1000.0 * std::numbers::pi * 0.01;
-  EXPECT_NEAR(m.added_mass(0, 0), exact, 0.12 * exact);
-  EXPECT_NEAR(m.added_mass(1, 1), exact, 0.12 * exact);
-  EXPECT_NEAR(m.added_mass(0, 1), 0.0, 0.02 * exact);
-  EXPECT_NEAR(m.added_mass(1, 0), 0.0, 0.02 * exact);
-  EXPECT_NEAR(m.added_mass(2, 2), 0.0, 0.02 * exact * 0.01);
+  // With the wall particles dx/2 inside the circle (method.md 15c) the response is carried
+  // to the outline along the imposed gradient's response −ρa (21b), so M_a is the
+  // outline's, not that of the smaller circle of the wall line (ρπr² 12 % less at R/dx = 8).
+  expect_displaced_mass_of_the_circle("behind");
 }
 
 TEST(AddedMass, ResponseIsTheLinearPartOfThePressure) {

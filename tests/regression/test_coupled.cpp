@@ -165,16 +165,17 @@ INSTANTIATE_TEST_SUITE_P(Suite, CoupledRegression, ::testing::ValuesIn(kSuite),
 /// (loads within 1e-9 m g). The fluid's parallel loops write per particle and reduce in a
 /// fixed order (tests/fluid/test_still_tank.cpp: bit-identical), so the two runs should agree
 /// exactly; 1e-9 leaves room for a reduction that is merely deterministic per thread count.
-TEST(ThreadCount, CoupledRunIsTheSameOnOneAndTwoThreads) {
-  const std::string settings = "--set fluid.dx=0.02 --set time.end=0.3";
-  const json one = run_case("cases/heave_decay/heave_decay.yaml", "threads_1", "--threads 1 " + settings);
-  const json two = run_case("cases/heave_decay/heave_decay.yaml", "threads_2", "--threads 2 " + settings);
+/// Both wall layouts, the second with the moving-body settings of docs/user-guide.md.
+void expect_same_on_one_and_two_threads(const std::string& name, const std::string& extra) {
+  const std::string settings = "--set fluid.dx=0.02 --set time.end=0.3" + extra;
+  const json one = run_case("cases/heave_decay/heave_decay.yaml", name + "_1", "--threads 1 " + settings);
+  const json two = run_case("cases/heave_decay/heave_decay.yaml", name + "_2", "--threads 2 " + settings);
   ASSERT_EQ(one["status"], "ok");
   ASSERT_EQ(two["status"], "ok");
   EXPECT_EQ(one["threads"], 1);
   EXPECT_EQ(two["threads"], 2);
-  const BodySeries a = read_body_series(run_dir("threads_1") / "bodies.csv", "box");
-  const BodySeries b = read_body_series(run_dir("threads_2") / "bodies.csv", "box");
+  const BodySeries a = read_body_series(run_dir(name + "_1") / "bodies.csv", "box");
+  const BodySeries b = read_body_series(run_dir(name + "_2") / "bodies.csv", "box");
   ASSERT_EQ(a.rows(), b.rows());
   ASSERT_GT(a.rows(), 10u);
   const double weight = 30.0 * kGravity;
@@ -182,6 +183,14 @@ TEST(ThreadCount, CoupledRunIsTheSameOnOneAndTwoThreads) {
                                                    {"fx", 1e-9 * weight}, {"fy", 1e-9 * weight},
                                                    {"mz", 1e-9 * weight * kHalfBeam}})
     EXPECT_LE(max_difference(a[t.column], b[t.column]).value, t.value) << t.column;
+}
+
+TEST(ThreadCount, CoupledRunIsTheSameOnOneAndTwoThreads) { expect_same_on_one_and_two_threads("threads", ""); }
+
+TEST(ThreadCount, CoupledRunWithWallsBehindTheSurfaceIsTheSameOnOneAndTwoThreads) {
+  expect_same_on_one_and_two_threads("threads_behind",
+                                     " --set fluid.wall_layout=behind --set fluid.density_relaxation=0.01"
+                                     " --set fluid.viscosity=3e-4");
 }
 
 /// The swap test (issue #3): a free body's trajectory replayed as a `prescribed` table
