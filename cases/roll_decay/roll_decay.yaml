@@ -5,8 +5,9 @@ description: >
   0.4 m of water, released at rest at 15 degrees, all three motions free. Analytic (small
   angles): metacentric height GM = KB + BM - KG = 0.05 + B^2/(12 d) - 0.10 = 0.025 m,
   restoring moment rho g A GM = 7.36 N m/m per radian, inertia m (B^2 + H^2)/12 =
-  0.325 kg m^2/m, so the roll period without added inertia is 1.32 s (the added inertia of
-  a box rolling about its centre of mass lengthens it by a few per cent). 15 degrees is
+  0.325 kg m^2/m, so the roll period without added inertia is 1.32 s; the added inertia of
+  the surface-piercing box and its coupling with sway lengthen it (measured 1.65 s below;
+  no independent reference for that here). 15 degrees is
   beyond the linear range: the waterline reaches 0.04 m up and down the sides.
   The box must return towards upright (angle 0) and drift neither up nor down.
   The fluid settings are those of a moving body that keeps its contact (docs/validation.md,
