@@ -24,15 +24,16 @@ AddedMassReport added_mass_operator(IsphStep& fluid, const ParticleSet& ps, cons
     const int b = free[k];
     const Vec2 centre = scene_bodies[static_cast<std::size_t>(b)].model->kinematics().position;
     for (int dof = 0; dof < 3; ++dof) {
-      // Unit acceleration of one dof: translation e_x, e_y, or rotation α = 1 (α × r).
+      // Unit acceleration of one dof: translation e_x, e_y, or rotation α = 1 (α × r), and
+      // the imposed gradient's response to it, −ρ a (16), which carries the pressure
+      // response to the surface (21b).
       for (std::size_t i = 0; i < ps.size(); ++i) {
-        if (ps.body[i] != b) { unit[i] = Vec2::Zero(); continue; }
+        if (ps.body[i] != b) { unit[i] = unit_gradient[i] = Vec2::Zero(); continue; }
         unit[i] = dof == 0 ? Vec2(1.0, 0.0) : dof == 1 ? Vec2(0.0, 1.0) : perp_times(1.0, ps.position[i] - centre);
+        unit_gradient[i] = -density * unit[i];
       }
       SolveReport solve;
       const std::vector<double> response = fluid.acceleration_response(ps, unit, response_tolerance, solve);
-      // The imposed gradient's response, −ρ a (16), carries the response to the surface (21b).
-      for (std::size_t i = 0; i < ps.size(); ++i) unit_gradient[i] = -density * unit[i];
       out.iterations += solve.iterations;
       out.converged = out.converged && solve.converged;
       const Eigen::Index column = static_cast<Eigen::Index>(3 * k) + dof;

@@ -241,13 +241,14 @@ FluidParameters fluid_parameters(const CaseConfig& c) {
   p.shifting = c.fluid.shifting;
   p.shifting_wall_offset = c.fluid.shifting_wall_offset;
   p.density_relaxation = c.fluid.density_relaxation;
-  p.wall_surface_offset = c.fluid.wall_layout == "behind" ? 0.5 * c.fluid.dx : 0.0;
+  const bool behind = c.fluid.wall_layout == "behind";
+  p.wall_surface_offset = behind ? 0.5 * c.fluid.dx : 0.0;
   p.pressure_floor = c.fluid.pressure_floor;
   // Behind the surface (15c) a wall row has its nearest fluid a spacing away instead of half
   // of one and leans the more on its wall neighbours: at a convex corner near the water line
   // the two faces' rows then held a mode that left a box heeled 15° with a third of its heave
   // added mass and blew its roll decay up at the second step; q ≥ 0.4 extrapolates them.
-  p.wall_row_quality = c.fluid.wall_row_quality.value_or(c.fluid.wall_layout == "behind" ? 0.4 : 0.2);
+  p.wall_row_quality = c.fluid.wall_row_quality.value_or(behind ? 0.4 : 0.2);
   const SolverConfig& s = c.fluid.solver;
   p.solver = PressureSolver::effective({s.method, s.preconditioner, s.tolerance, s.max_iterations});
   return p;
