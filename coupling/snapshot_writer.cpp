@@ -170,6 +170,12 @@ SnapshotWriter::SnapshotWriter(const std::filesystem::path& directory,
     // opening during a write fails and has to try again).
     H5::FileAccPropList access;
     access.setFileLocking(false, true);
+    // The file stays open for the whole run. HDF5 keeps every object it has seen in its
+    // metadata cache, about 35 kB of native headers per snapshot (measured with heaptrack on
+    // the soak case): resident memory grew with the run's length. The snapshot groups and
+    // datasets are written once and closed, so their metadata can leave the cache then.
+    if (H5Pset_evict_on_close(access.getId(), true) < 0)
+      throw std::runtime_error(h5_path_.string() + ": HDF5 refused evict-on-close");
     h5_ = std::make_unique<Hdf5>(
         Hdf5{H5::H5File(h5_path_.string(), reopen ? H5F_ACC_RDWR : H5F_ACC_TRUNC,
                         H5::FileCreatPropList::DEFAULT, access)});

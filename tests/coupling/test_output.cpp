@@ -2,6 +2,7 @@
 // tables and the run directory. Every value is checked bit for bit after a round trip.
 #include <H5Cpp.h>
 #include <gtest/gtest.h>
+#include <malloc.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -98,10 +99,12 @@ void expect_values(const H5::Group& group, const std::string& name, const H5::Pr
 }
 
 /// A second, read-only handle, opened as another program would while the run goes on. In
-/// the writer's own process HDF5 wants the same (disabled) file-locking setting.
+/// the writer's own process HDF5 shares one open file between the handles and wants the
+/// writer's file-access settings: locking disabled, metadata evicted on close.
 H5::H5File open_for_reading(const fs::path& path) {
   H5::FileAccPropList access;
   access.setFileLocking(false, true);
+  H5Pset_evict_on_close(access.getId(), true);
   return H5::H5File(path.string(), H5F_ACC_RDONLY, H5::FileCreatPropList::DEFAULT, access);
 }
 
@@ -222,6 +225,31 @@ TEST_F(SnapshotWriterTest, DataIsOnDiskWhileTheWriterIsStillOpen) {
   // A second handle sees the flushed snapshot, as a reader would after a kill.
   const H5::H5File file = open_for_reading(dir_ / "particles.h5");
   EXPECT_TRUE(has_link(file, "/snapshots/000000/position"));
+}
+
+/// Heap bytes in use, from glibc's allocator.
+std::size_t heap_in_use() {
+  const struct mallinfo2 m = mallinfo2();
+  return m.uordblks + m.hblkhd;
+}
+
+// A long run writes hundreds of snapshots into one open file. HDF5 kept every snapshot's
+// object headers in its metadata cache, 35 kB per snapshot in the soak case (heaptrack;
+// docs/validation.md, "Soak"), so memory grew with the run's length. With the metadata
+// evicted as each snapshot's objects close, 300 more snapshots may add at most 1 MB to the
+// heap, 3 kB each: a tenth of what was measured before, and room for allocator slack.
+TEST_F(SnapshotWriterTest, HeapStaysFlatOverHundredsOfSnapshots) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer replaces glibc's allocator, whose counters this reads";
+#else
+  SnapshotWriter writer(dir_, kAllFields);
+  const ParticleSet particles = sample_particles(1);
+  for (int s = 0; s < 50; ++s) writer.write(0.01 * s, particles);  // caches and buffers settle
+  const std::size_t before = heap_in_use();
+  for (int s = 50; s < 350; ++s) writer.write(0.01 * s, particles);
+  const std::size_t after = heap_in_use();
+  EXPECT_LT(after, before + (std::size_t{1} << 20)) << "heap grew by " << (after - before) << " bytes";
+#endif
 }
 
 TEST_F(SnapshotWriterTest, AppendModeContinuesNumberingAndKeepsEarlierSnapshots) {
