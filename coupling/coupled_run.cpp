@@ -123,6 +123,7 @@ RunOutcome run_case(const LoadedCase& loaded, Scene scene, const RunOptions& opt
   std::optional<OutputSchedule> gauge_times;
   if (c.output.gauge_interval && !c.gauges.empty()) gauge_times = OutputSchedule{*c.output.gauge_interval};
   RunOutcome outcome;
+  RunMemory memory;
   const auto wall0 = Clock::now();
   const double wall_before = run.wall_seconds_before;  // earlier sessions of a restarted run
   const auto wall_seconds = [&] { return wall_before + std::chrono::duration<double>(Clock::now() - wall0).count(); };
@@ -245,6 +246,7 @@ RunOutcome run_case(const LoadedCase& loaded, Scene scene, const RunOptions& opt
     }
     if (snapshots.reached(t, run.next_output, t_end) || last_step) {
       write_output(t);
+      memory.sample_first_output();
       run.next_output = snapshots.next_after(t);
       if (!opt.quiet) {
         const double w = wall_seconds();
@@ -264,7 +266,7 @@ RunOutcome run_case(const LoadedCase& loaded, Scene scene, const RunOptions& opt
   }
 
   const double wall = wall_seconds();
-  const nlohmann::ordered_json s = run_summary(c, scene, fluid, coupling, run, outcome.status, wall);
+  const nlohmann::ordered_json s = run_summary(c, scene, fluid, coupling, run, outcome.status, wall, memory);
   write_summary(dir / "summary.json", s);
   if (!opt.quiet) {
     std::fprintf(stderr, "[%s] %s: %ld steps in %s, %.2f us/particle-step, PPE %.1f it/step\n", c.name.c_str(),

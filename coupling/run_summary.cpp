@@ -12,7 +12,7 @@ namespace isphbs {
 
 nlohmann::ordered_json run_summary(const CaseConfig& c, const Scene& scene, const IsphStep& fluid,
                                    const FluidBodyCoupling& coupling, const RunState& run, const std::string& status,
-                                   double wall) {
+                                   double wall, const RunMemory& memory) {
   const ParticleSet& ps = scene.particles;
   const FluidParameters& fp = scene.fluid;
   const StepStats& stats = run.stats;
@@ -51,6 +51,10 @@ nlohmann::ordered_json run_summary(const CaseConfig& c, const Scene& scene, cons
   const double area1 = fluid_area(ps, fp, fluid.reference_density());
   s["volume_drift"] = run.area0 > 0 ? area1 / run.area0 - 1.0 : 0.0;
   s["energy"] = {{"initial", run.energy0}, {"final", fluid_energy(ps, fp)}};
+  constexpr double mib = 1048576.0;
+  s["memory"] = {{"resident_mb_first_output", memory.first_output_bytes / mib},
+                 {"resident_mb_end", resident_bytes() / mib},
+                 {"peak_resident_mb", peak_resident_bytes() / mib}};
   nlohmann::ordered_json bodies = nlohmann::ordered_json::array();
   for (std::size_t b = 0; b < scene.bodies.size(); ++b) {
     const BodyKinematics k = scene.bodies[b].model->kinematics();

@@ -38,5 +38,6 @@ output:
   fields: [velocity, pressure]
 # Measured (dx = 0.02, docs/validation.md): heave +3.4 %, roll -5.8 % off the piston case at
 # the same dx with output every 0.1 s, +13.5 % and -39 % off it with this file's 0.05 s (the
-# piston case's dx = 0.02 step-sequence sensitivity); 448 s against 519 s. Not yet compared
-# at dx = 0.01. The heave range is modulated late in the run.
+# piston case's dx = 0.02 step-sequence sensitivity); 448 s against 519 s. At dx = 0.01 the
+# run stops at t = 4.63 s (body acceleration; the box heeled 16 deg), where the piston case
+# runs its 9 s. The heave range is modulated late in the run.

@@ -2,18 +2,17 @@ name: soak_moored_box
 description: >
   Soak case (issue #6): a 0.6 m x 0.3 m box of 500 kg/m3 (draft 0.15 m) at its draft, held by two
   springs, in regular waves H = 0.05 m, T = 1.2 s (kd = 1.30, L = 1.94 m) from a
-  relaxation inlet, absorbed at the far end, for 100 wave periods at a coarse dx = 0.04 m
-  (d/dx = 10). Must run to the end without a blow-up, with a fluid-area drift below 0.5 %
-  and flat memory (docs/validation.md, "Soak"). Long: not part of the default tests.
-  Status (session 9): NOT met - the run stops at t = 82.3 s (coupling watch), 68 of the 100
-  periods. With the seed's wall layout and water's viscosity it stopped at 5.7-6.3 s, the
-  flow breaking down beside the box's bottom corners; the settings below (wall particles
-  dx/2 behind the surface, density relaxation, the wave flumes' numerical viscosity, wall
-  rows below quality 0.6 extrapolated) are those that hold a moving body's contact
-  (docs/validation.md, "Moving bodies", Session 9).
+  relaxation inlet, absorbed at the far end, for 100 wave periods at a coarse dx = 0.02 m
+  (d/dx = 20, draft 7.5 dx). Must run to the end without a blow-up, with a fluid-area drift
+  below 0.5 % and flat memory (docs/validation.md, "Soak"). Long: not part of the default
+  tests (ctest --preset long). The settings below (wall particles dx/2 behind the surface,
+  density relaxation, the wave flumes' numerical viscosity, wall rows below quality 0.6
+  extrapolated) are those that hold a moving body's contact (docs/validation.md, "Moving
+  bodies", Session 9). At dx = 0.04 (d/dx = 10, draft 3.75 dx) the same case stops at
+  t = 82.3 s: a cavity opens under the box's bottom corner as it heaves near resonance.
 time: {end: 120.0, cfl: 0.2, dt_max: 4.0e-3, output_interval: 0.5}
 fluid:
-  dx: 0.04
+  dx: 0.02
   viscosity: 3.0e-4
   wall_layout: behind
   density_relaxation: 0.01

@@ -20,6 +20,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "coupling/resident_memory.h"
 #include "fluid/isph_step.h"
 #include "tests/bench/still_tank.h"
 
@@ -104,24 +105,6 @@ Options parse(int argc, char** argv) {
   if (o.steps < 1 || o.particles < 100 || o.threads < 0 || o.warmup < 0 || !(o.dt > 0.0))
     throw std::invalid_argument("need --steps >= 1, --particles >= 100, --threads >= 0, --warmup >= 0, --dt > 0");
   return o;
-}
-
-/// Peak resident set size (VmHWM of /proc/self/status) in bytes, 0 if unavailable.
-double peak_rss_bytes() {
-  std::ifstream status("/proc/self/status");
-  std::string line;
-  while (std::getline(status, line))
-    if (line.rfind("VmHWM:", 0) == 0) return 1024.0 * std::strtod(line.c_str() + 6, nullptr);  // "kB"
-  return 0.0;
-}
-
-/// Resident set size now (VmRSS) in bytes, 0 if unavailable.
-double current_rss_bytes() {
-  std::ifstream status("/proc/self/status");
-  std::string line;
-  while (std::getline(status, line))
-    if (line.rfind("VmRSS:", 0) == 0) return 1024.0 * std::strtod(line.c_str() + 6, nullptr);  // "kB"
-  return 0.0;
 }
 
 /// Bytes held by the particle arrays (capacities).
@@ -284,7 +267,7 @@ int run_step_timing(int argc, char** argv) {
   if (o.threads > 0) omp_set_num_threads(o.threads);
   const int threads = omp_get_max_threads();
 
-  const double rss_start = current_rss_bytes();  // executable, libraries, allocator
+  const double rss_start = resident_bytes();  // executable, libraries, allocator
   const auto setup0 = std::chrono::steady_clock::now();
   const FluidParameters params = still_water_parameters(0.01, o.case_file);
   StillTank tank = make_still_tank(static_cast<std::size_t>(o.particles), params, o.seed_walls);
@@ -303,7 +286,7 @@ int run_step_timing(int argc, char** argv) {
 
   // The peak so far includes the cold start (the first solve may fall back to UMFPACK);
   // reset it to see the steady-state peak of the timed steps separately.
-  const double peak_warmup = peak_rss_bytes();
+  const double peak_warmup = peak_resident_bytes();
   const bool peak_reset = reset_peak_rss();
 
   const PhaseTimes before = step.times();
@@ -328,7 +311,7 @@ int run_step_timing(int argc, char** argv) {
   const double particle_steps = total * static_cast<double>(o.steps);
   const double us = 1e6 / particle_steps;  // seconds → µs per particle-step
   const double phase_total = t.total();
-  const double peak_timed = peak_rss_bytes();
+  const double peak_timed = peak_resident_bytes();
   const double peak = std::max(peak_warmup, peak_timed);
 
   nlohmann::ordered_json j;

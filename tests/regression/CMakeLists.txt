@@ -52,16 +52,28 @@ isphbs_regression_executable(regression_blow_up test_blow_up.cpp HDF5)
 gtest_discover_tests(regression_blow_up PROPERTIES LABELS regression TIMEOUT 300
                      ENVIRONMENT OMP_WAIT_POLICY=passive DISCOVERY_TIMEOUT 60)
 
-# Bodies in waves (issue #4), the long runs (15-40 min each): labels `regression` and `long`;
-# the default test preset leaves `long` out, `ctest --preset long` runs only these.
+# Discovered tests of the list `test_list` get the labels `regression` and `long`; the default
+# test preset leaves `long` out, `ctest --preset long` runs only these. A second label cannot
+# pass through gtest_discover_tests' PROPERTIES (CMake 3.25 splits the list), so the labels
+# are set in a script included after the discovery's own.
+function(isphbs_label_long test_list)
+  set(script ${CMAKE_CURRENT_BINARY_DIR}/${test_list}_labels.cmake)
+  file(WRITE ${script}
+       "foreach(t IN LISTS ${test_list})\n  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"regression;long\")\nendforeach()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${script})
+endfunction()
+
+# Bodies in waves (issue #4), the long runs (15-40 min each).
 isphbs_regression_executable(regression_waves_bodies test_waves_bodies.cpp)
 gtest_discover_tests(regression_waves_bodies PROPERTIES LABELS regression TIMEOUT 3600
                      ENVIRONMENT OMP_WAIT_POLICY=passive DISCOVERY_TIMEOUT 60 TEST_LIST waves_bodies_tests)
-# A second label cannot pass through gtest_discover_tests' PROPERTIES (CMake 3.25 splits the
-# list), so the discovered tests get both labels in a script included after its own.
-file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/waves_bodies_labels.cmake
-     "foreach(t IN LISTS waves_bodies_tests)\n  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"regression;long\")\nendforeach()\n")
-set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/waves_bodies_labels.cmake)
+isphbs_label_long(waves_bodies_tests)
+
+# The soak (issue #6): 100 wave periods, 30-60 min on 2 threads.
+isphbs_regression_executable(regression_soak test_soak.cpp)
+gtest_discover_tests(regression_soak PROPERTIES LABELS regression TIMEOUT 7200
+                     ENVIRONMENT OMP_WAIT_POLICY=passive DISCOVERY_TIMEOUT 60 TEST_LIST soak_tests)
+isphbs_label_long(soak_tests)
 
 # Wave transmission (issue #4), long as well: a fixed box against linear potential theory,
 # the three-pontoon breakwater's energy balance and hinges (test_transmission.py says why).
