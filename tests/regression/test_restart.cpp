@@ -66,11 +66,11 @@ double last_time(const fs::path& csv) {
 }
 
 /// summary.json of an uninterrupted and a restarted run: the same but for what the wall
-/// clock measures.
+/// clock and the process's resident memory measure (neither is state of the simulation).
 void expect_same_summary(json a, json b) {
   ASSERT_FALSE(a.is_discarded());
   ASSERT_FALSE(b.is_discarded());
-  for (const char* clock : {"wall_time_s", "us_per_particle_step", "phase_seconds", "ppe_share"}) {
+  for (const char* clock : {"wall_time_s", "us_per_particle_step", "phase_seconds", "ppe_share", "memory"}) {
     EXPECT_TRUE(b.contains(clock)) << clock;
     a.erase(clock);
     b.erase(clock);

@@ -49,7 +49,7 @@ CASES = {
     "everything": [os.path.join(SOURCE, "tests/restart/everything_with_state.yaml"), "--set", "time.end=0.6"],
 }
 TABLES = ["bodies.csv", "moorings.csv", "gauges.csv", "probes.csv"]
-WALL_CLOCK = ["wall_time_s", "us_per_particle_step", "phase_seconds", "ppe_share"]
+WALL_CLOCK = ["wall_time_s", "us_per_particle_step", "phase_seconds", "ppe_share", "memory"]  # and the process's memory
 
 
 def start(isphbs, args, threads, log):
