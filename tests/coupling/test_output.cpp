@@ -227,11 +227,13 @@ TEST_F(SnapshotWriterTest, DataIsOnDiskWhileTheWriterIsStillOpen) {
   EXPECT_TRUE(has_link(file, "/snapshots/000000/position"));
 }
 
-/// Heap bytes in use, from glibc's allocator.
+#if !defined(__SANITIZE_ADDRESS__)
+/// Heap bytes in use, from glibc's allocator (AddressSanitizer replaces it).
 std::size_t heap_in_use() {
   const struct mallinfo2 m = mallinfo2();
   return m.uordblks + m.hblkhd;
 }
+#endif
 
 // A long run writes hundreds of snapshots into one open file. HDF5 kept every snapshot's
 // object headers in its metadata cache, 35 kB per snapshot in the soak case (heaptrack;
