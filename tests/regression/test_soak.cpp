@@ -17,8 +17,9 @@ using nlohmann::json;
 //  - the fluid area drifts by less than 0.5 % (the bound; measured +0.12 %);
 //  - memory stays flat: the resident set at the end within 2 MiB of its value at the first
 //    snapshot. Before HDF5's metadata was evicted on close it grew by about 35 kB per
-//    snapshot, 8 MiB over this run's 240; what remains is allocator slack and the neighbour
-//    lists' growth to the fullest step (0.6 MiB over 120 snapshots at dx = 0.04).
+//    snapshot, 7 MiB over this run's 240 (measured 39.8 -> 47.0 MB); what remains is
+//    allocator slack and the neighbour lists' growth to the fullest step, +1.3 MiB measured
+//    on 1 thread, in two steps before t = 71 s and flat after.
 TEST(SoakMooredBox, HundredWavePeriodsWithoutBlowUpAreaDriftOrMemoryGrowth) {
   const json s = run_case("cases/soak_moored_box/soak_moored_box.yaml", "soak_moored_box", "--threads 2");
   ASSERT_EQ(s["status"], "ok");
