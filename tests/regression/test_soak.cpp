@@ -19,7 +19,7 @@ using nlohmann::json;
 //    snapshot. Before HDF5's metadata was evicted on close it grew by about 35 kB per
 //    snapshot, 7 MiB over this run's 240 (measured 39.8 -> 47.0 MB); what remains is
 //    allocator slack and the neighbour lists' growth to the fullest step, +1.3 MiB measured
-//    on 1 thread, in two steps before t = 71 s and flat after.
+//    on 1 thread (in two steps before t = 71 s, flat after) and +1.5 MiB on 2 threads.
 TEST(SoakMooredBox, HundredWavePeriodsWithoutBlowUpAreaDriftOrMemoryGrowth) {
   const json s = run_case("cases/soak_moored_box/soak_moored_box.yaml", "soak_moored_box", "--threads 2");
   ASSERT_EQ(s["status"], "ok");
