@@ -328,6 +328,7 @@ Scene build_scene(const LoadedCase& loaded) {
     }
     for (const Vec2& v : w.polyline) { lo = lo.cwiseMin(v); hi = hi.cwiseMax(v); }
   }
+  const double wall_top = hi.y();
   const auto wall_distance = [&](const Vec2& x) {
     double d = 1e300;
     for (const WallConfig& w : c.walls) d = std::min(d, signed_distance(x, w.polyline, false));
@@ -496,6 +497,15 @@ Scene build_scene(const LoadedCase& loaded) {
     }
     if (pts.empty())
       throw loaded.error_at("fluid.blocks." + std::to_string(k), "no fluid particle remains once walls and bodies are cut out");
+    // Water above every wall is held by none: it falls, into the tank or out of it. A
+    // block released above the tank is a case one may mean, so this is said, not refused.
+    if (!c.walls.empty()) {
+      const auto above = std::count_if(pts.begin(), pts.end(), [&](const Vec2& x) { return x.y() > wall_top; });
+      if (above > 0)
+        scene.warnings.push_back("fluid.blocks." + std::to_string(k) + ": " + std::to_string(above) + " of its " +
+                                 std::to_string(pts.size()) + " particles lie above the walls' highest point (y = " +
+                                 brief(wall_top) + " m); no wall holds that water");
+    }
     // Overlapping blocks would put two particles on one spot (the PPE then has no solution).
     for (std::size_t j = 0; j < k; ++j) {
       const auto inside = [&b = c.fluid.blocks[j]](const Vec2& x) { return inside_block(b, x); };

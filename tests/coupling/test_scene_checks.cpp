@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 #include "coupling/case_reader.h"
 #include "coupling/scene.h"
@@ -103,6 +104,23 @@ TEST(SceneChecks, EmptyMotionTableIsRefused) {
       dir, kTank + "  - {name: box, shape: {box: {width: 0.2, height: 0.1}}, density: 500,\n"
                    "     position: [0.5, 0.4], model: prescribed, motion: {table: motion.csv}}\n",
       "bodies.0.motion.table", 12, "motion.csv"));
+}
+
+// Water above every wall is held by none (a mutant of the fuzz run put a 500 m block into a
+// 0.7 m tank: 7.5 M particles, most of them falling). It may be meant, a block dropped into
+// the tank, so the scene says it rather than refusing it; the tank's own water is not
+// warned about.
+TEST(SceneChecks, WaterAboveEveryWallIsWarnedAboutAtItsBlock) {
+  const auto warnings_with = [](const std::vector<std::string>& set) {
+    return build_scene(load_case_from_string(kTank + "  []\n", "case.yaml", set)).warnings;
+  };
+  EXPECT_TRUE(warnings_with({}).empty());
+  const std::vector<std::string> w = warnings_with({"fluid.blocks=[{box: {min: [0, 0], max: [1, 0.7]}}]"});
+  ASSERT_EQ(w.size(), 1u);
+  // Rows at y = 0.01 + 0.02 j: the five at 0.61 ... 0.69 lie above 0.6, 50 particles each
+  // (x = 0.01 ... 0.99, dx/2 off the side walls, which keeps them).
+  EXPECT_NE(w[0].find("fluid.blocks.0: 250 of its 1750 particles"), std::string::npos) << w[0];
+  EXPECT_NE(w[0].find("above the walls' highest point (y = 0.6 m)"), std::string::npos) << w[0];
 }
 
 }  // namespace
