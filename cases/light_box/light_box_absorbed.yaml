@@ -10,7 +10,8 @@ description: >
   the box rests at y = 0.4676 m. Measured (docs/validation.md, "Light box"): heave within
   1.6 mm (0.31 dx) of that over the last 0.5 s and still decaying, roll below 0.1 deg;
   2 760 s on 1 thread.
-time: {end: 3.5, output_interval: 0.05}
+time: {end: 8.0, output_interval: 0.05}
+output: {checkpoint_interval: 1.0}
 fluid:
   dx: 0.005
   viscosity: 1.0e-4
