@@ -3,6 +3,7 @@
 
   side_by_side.py foam-case CASE.yaml DIR H END   write an interFoam case of the YAML's geometry
   side_by_side.py foam-front DIR OUT.csv          front x(t) from the written alpha.water fields
+  side_by_side.py foam-column DIR OUT.csv         column height y(t) at the left wall, likewise
   side_by_side.py report OUT_DIR CASE.yaml PNG    error against the case's reference, table, plot
 
 The interFoam case is generated here from the isphbs case file: the water column is
@@ -231,12 +232,15 @@ def read_internal(path):
     return vals, None
 
 
-def foam_front(out, csv_path):
-    """Front x(t): the crossing of alpha.water = 0.5 along the bottom row of cell centres,
-    walking from the left wall over the contiguous water (linear between centres)."""
+def foam_crossing(out, csv_path, along, name):
+    """alpha.water = 0.5 crossing(t) along the first line of cell centres next to a wall,
+    walking from that wall over the contiguous water (linear between centres): along = 0,
+    the bottom row (the front x); along = 1, the column of cells at the left wall (the
+    column height y)."""
+    across = 1 - along
     centres, _ = read_internal(f"{out}/0/C")
-    y_low = min(c[1] for c in centres)
-    row = sorted((c[0], k) for k, c in enumerate(centres) if c[1] < y_low + 1e-9)
+    low = min(c[across] for c in centres)
+    line = sorted((c[along], k) for k, c in enumerate(centres) if c[across] < low + 1e-9)
     times = sorted((float(d), d) for d in os.listdir(out)
                    if os.path.isfile(f"{out}/{d}/alpha.water") and d.replace(".", "").replace("e-", "").isdigit())
     rows = []
@@ -246,7 +250,7 @@ def foam_front(out, csv_path):
             alpha = [float(uniform)] * len(centres)
         x = float("nan")
         prev = None
-        for xc, k in row:
+        for xc, k in line:
             a = alpha[k]
             if a < 0.5:
                 x = xc if prev is None else prev[0] + (prev[1] - 0.5) / (prev[1] - a) * (xc - prev[0])
@@ -254,7 +258,7 @@ def foam_front(out, csv_path):
             prev = (xc, a)
         rows.append((t, x))
     with open(csv_path, "w") as f:
-        f.write("time,front_x\n" + "".join(f"{t:.6g},{x:.6g}\n" for t, x in rows))
+        f.write(f"time,{name}\n" + "".join(f"{t:.6g},{x:.6g}\n" for t, x in rows))
 
 
 def interpolate(series, t):
@@ -525,7 +529,9 @@ if __name__ == "__main__":
     if cmd == "foam-case" and len(sys.argv) == 6:
         foam_case(sys.argv[2], sys.argv[3], float(sys.argv[4]), float(sys.argv[5]))
     elif cmd == "foam-front" and len(sys.argv) == 4:
-        foam_front(sys.argv[2], sys.argv[3])
+        foam_crossing(sys.argv[2], sys.argv[3], 0, "front_x")
+    elif cmd == "foam-column" and len(sys.argv) == 4:
+        foam_crossing(sys.argv[2], sys.argv[3], 1, "column_height")
     elif cmd == "report" and len(sys.argv) == 5:
         report(sys.argv[2], sys.argv[3], sys.argv[4])
     else:
