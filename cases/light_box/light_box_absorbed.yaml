@@ -7,9 +7,10 @@ description: >
   implicit coupling). With the moving-body settings of docs/validation.md ("Moving bodies",
   Session 9): wall particles dx/2 behind the surface and density relaxation. The release
   lowers the water by 2.4 mm (the fill is clipped around the box at its release draft), so
-  the box rests at y = 0.4676 m. Measured (docs/validation.md, "Light box"): heave within
-  1.6 mm (0.31 dx) of that over the last 0.5 s and still decaying, roll below 0.1 deg;
-  2 760 s on 1 thread.
+  the box rests at y = 0.4676 m. Runs to 8 s with a checkpoint every second; the long test
+  LightBoxWithAbsorbers.SettlesAtItsDraftWithImplicitCoupling asserts heave within 0.2 dx
+  of that height over the last 1.5 s, roll below 1 deg and every step at dt_max (measured
+  figures and wall time: docs/validation.md, "Light box with absorbers").
 time: {end: 8.0, output_interval: 0.05}
 output: {checkpoint_interval: 1.0}
 fluid:
