@@ -75,7 +75,7 @@ gtest_discover_tests(regression_soak PROPERTIES LABELS regression TIMEOUT 7200
                      ENVIRONMENT OMP_WAIT_POLICY=passive DISCOVERY_TIMEOUT 60 TEST_LIST soak_tests)
 isphbs_label_long(soak_tests)
 
-# The light box settling at its draft (issue #3): 8 s at dx = 5 mm, about 75 minutes on 2 threads.
+# The light box settling at its draft (issue #3): 8 s at dx = 5 mm, 75-100 minutes on 2 threads.
 isphbs_regression_executable(regression_light_box test_light_box.cpp)
 gtest_discover_tests(regression_light_box PROPERTIES LABELS regression TIMEOUT 7200
                      ENVIRONMENT OMP_WAIT_POLICY=passive DISCOVERY_TIMEOUT 60 TEST_LIST light_box_tests)

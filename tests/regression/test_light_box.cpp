@@ -1,7 +1,7 @@
 // The light box (issue #3): a box of 150 kg/m³ (body/fluid density 0.15) released 2 cm
 // below its draft must settle at its draft with implicit coupling
 // (cases/light_box/light_box_absorbed.yaml: dx = 5 mm, absorbers at both ends of a 2.5 m
-// tank). Labels `regression` and `long`: about 75 minutes on 2 threads (docs/validation.md,
+// tank). Labels `regression` and `long`: 75-100 minutes on 2 threads (docs/validation.md,
 // "Light box with absorbers").
 #include <gtest/gtest.h>
 
@@ -36,7 +36,8 @@ double rest_height(long fluid_particles) {
 // Measured (docs/validation.md): the heave decays irregularly, the tank's residual waves
 // beating with it: extremes −1.54, +0.67, −1.19, +0.26, −0.47 mm at 3.1–5.4 s, so a run to
 // 5.5 s with the window 4.5–5.5 s failed (1.19 mm, 0.24 dx, at 4.5 s); the roll peaks at
-// 0.06°.
+// 0.06°. The run to 8 s passes (session 13): 0.48 mm (0.096 dx) over 6.5–8 s, roll at most
+// 0.062°, decaying after 4.1 s.
 // "Without shrinking Δt" (the issue's stability clause): every step is limited by the
 // case's dt_max and by nothing else (not the CFL, not the body-acceleration limit), and the
 // landing on output times (coupled_run.cpp: a gap r > Δt cut into ⌈r/Δt⌉ equal steps, each
