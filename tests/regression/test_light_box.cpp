@@ -34,7 +34,7 @@ double rest_height(long fluid_particles) {
 // release) the centre stays within 0.2 dx of the rest height, i.e. the 20 mm (4 dx) release
 // offset has decayed to below 5 % of itself, and the roll never exceeds 1° over the whole run.
 // Measured (docs/validation.md): the heave decays irregularly, the tank's residual waves
-// beating with it: extremes −1.54, +0.67, −1.19, +0.26, −0.47 mm at 3.1–5.4 s, so a run to
+// beating with it: extremes −1.56, +0.67, −1.19, +0.26, −0.47 mm at 3.15–5.45 s, so a run to
 // 5.5 s with the window 4.5–5.5 s failed (1.19 mm, 0.24 dx, at 4.5 s); the roll peaks at
 // 0.06°. The run to 8 s passes (session 13): 0.48 mm (0.096 dx) over 6.5–8 s, roll at most
 // 0.062°, decaying after 4.1 s.
