@@ -120,6 +120,24 @@ class RowBuilder {
   bool folded_dummy_ = false;  ///< a dummy's coefficient went into its wall's column
 };
 
+/// Eq. (16d): whether the fluid neighbours of wall particle i alone span the plane — at
+/// least wall_row_min_fluid of them within the support, their SFDI moment not singular. A
+/// drop beside two wall particles leaves both SFDI rows fitting the same three points, so
+/// the rows coincide and the pair's pressures run off in opposite directions (±5·10⁸ Pa in
+/// the dam break, docs/validation.md); such a row takes the extrapolation (16c) instead.
+bool fluid_spans_wall_row(std::size_t i, std::span<const int> nbrs, const ParticleSet& ps, std::span<const Vec2> x,
+                          std::span<const std::uint8_t> active, const Kernel& kernel) {
+  const auto fluid = [&](int j) {
+    const auto js = static_cast<std::size_t>(j);
+    return is_fluid(ps.kind[js]) && active[js] != 0;
+  };
+  const double support2 = kernel.support() * kernel.support();
+  int count = 0;
+  for (int j : nbrs)
+    count += fluid(j) && (x[static_cast<std::size_t>(j)] - x[i]).squaredNorm() < support2;
+  return count >= wall_row_min_fluid && !sfdi_moment(x[i], x, nbrs, kernel, fluid).singular;
+}
+
 /// A neighbour with a value computed once and used by a second pass over the row.
 struct Cached {
   std::size_t j;
@@ -269,7 +287,8 @@ void assemble_ppe(const PpeInputs& in, const FluidParameters& p, double dt, PpeS
         if (!wet) {
           ++dry;
           row.add(i, 1.0);  // a dry wall carries the atmospheric pressure, P = 0
-        } else if (!m.singular && sum_c >= p.wall_row_quality * sum_abs) {
+        } else if (!m.singular && fluid_spans_wall_row(i, nbrs, ps, x, in.active, kernel) &&
+                   sum_c >= p.wall_row_quality * sum_abs) {
           double diag = 0.0;
           for (const Cached& e : cached) {
             const double c = e.v.x();

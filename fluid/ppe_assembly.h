@@ -67,6 +67,13 @@ struct PpeSystem {
 /// so that its Neumann row is not closed by its own extrapolated dummies.
 inline bool sfdi_uses(Kind ki, Kind kj) { return is_fluid(ki) || !is_dummy(kj); }
 
+/// Fewest fluid neighbours with which a wet wall particle keeps its SFDI Neumann row (16d):
+/// a first-order fit in 2D has three unknowns, and with fewer fluid points than that the
+/// row is fitted through wall points it shares with its neighbour rows. Under still water
+/// and the thinnest film the lattice gives a wall particle at least three (one row of
+/// fluid dx/2 above it reaches ±1.5 dx along the wall within the support of 2.6 dx).
+inline constexpr int wall_row_min_fluid = 3;
+
 /// A solid particle is active — takes part in the fluid's operators and carries a Neumann
 /// row — when fluid stands within this many dx of it (eq. 19). Walls above the water
 /// line are thus at atmospheric pressure and stay out of the fluid's stencils, while the

@@ -1,9 +1,12 @@
 #pragma once
 // SPH particle operators of docs/method.md §2, each at one particle i over its
 // neighbour list. Vⱼ = dx² for every particle (uniform initial lattice).
+#include <algorithm>
 #include <cmath>
 #include <span>
 #include <vector>
+
+#include <Eigen/Eigenvalues>
 
 #include "fluid/kernel.h"
 #include "fluid/vec2.h"
@@ -17,11 +20,30 @@ inline Vec2 kernel_gradient(const Vec2& rij, const Kernel& kernel) {
   return (kernel.derivative(r) / r) * rij;
 }
 
-/// Lᵢ = B⁻¹ from B = Σⱼ Vⱼ ∇ᵢWᵢⱼ ⊗ rⱼᵢ; identity when B is (nearly) singular.
+/// Smallest singular value of B = Σⱼ Vⱼ ∇ᵢWᵢⱼ ⊗ rⱼᵢ that Lᵢ inverts as it stands, eq. (8c).
+/// On the lattice B has σ = 0.97 on a full support and 0.76, 0.49 at a flat free surface;
+/// a particle of spray beside a wall, whose few neighbours nearly line up, has σmin → 0
+/// and B⁻¹ entries of 10²–10⁶ (dam break, docs/validation.md).
+inline constexpr double gradient_correction_floor = 0.3;
+
+/// Lᵢ = B⁻¹ where B's singular values are at least gradient_correction_floor (then exact for
+/// linear fields); otherwise B = UΣVᵀ is inverted with each σ raised to that floor,
+/// Lᵢ = V diag(1/max(σₖ, floor)) Uᵀ, eq. (8c): exact along the directions the neighbours
+/// resolve, and never amplifying a difference by more than 1/floor along the others.
 inline Mat2 invert_gradient_correction(const Mat2& b) {
-  const double det = b.determinant();
-  if (!(std::abs(det) > 1.0e-6 * b.squaredNorm())) return Mat2::Identity();
-  return b.inverse();
+  const double s = b.squaredNorm();
+  if (!(s > 0.0) || !std::isfinite(s)) return Mat2::Identity();
+  // BᵀB = V diag(σ²) Vᵀ (a symmetric 2×2 in closed form), uₖ = B vₖ / σₖ.
+  Eigen::SelfAdjointEigenSolver<Mat2> eig;
+  eig.computeDirect(b.transpose() * b);
+  const Vec2 sigma = eig.eigenvalues().cwiseMax(0.0).cwiseSqrt();  // ascending
+  if (sigma(0) >= gradient_correction_floor) return b.inverse();
+  const Vec2 v_max = eig.eigenvectors().col(1), v_min = eig.eigenvectors().col(0);
+  const Vec2 u_max = b * v_max / sigma(1);
+  // The weakest direction's uₖ: B vₖ/σₖ, or (σₖ ≈ 0) the unit vector orthogonal to u_max.
+  const Vec2 u_min = sigma(0) > 1e-12 * sigma(1) ? Vec2(b * v_min / sigma(0)) : Vec2(-u_max.y(), u_max.x());
+  return v_max * u_max.transpose() / std::max(sigma(1), gradient_correction_floor) +
+         v_min * u_min.transpose() / gradient_correction_floor;
 }
 
 /// Bonet & Lok (1999) correction Lᵢ = [Σⱼ Vⱼ ∇ᵢWᵢⱼ ⊗ rⱼᵢ]⁻¹ of eq. (8), so that

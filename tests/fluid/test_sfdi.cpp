@@ -2,9 +2,11 @@
 // (fluid/sph_operators.h), docs/method.md §2–§4.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "fluid/fluid_fill.h"
@@ -236,11 +238,29 @@ double divergence_error(const Patch& p, const Kernel& k, Use&& use, const Mat2& 
   return std::abs(div - G.trace()) / G.norm();
 }
 
-TEST(SphOperators, CorrectedDivergenceIsExactForLinearVelocityOnJitteredAndTruncatedSupports) {
+/// Singular values (largest, smallest) of a 2×2: σ² = (s ± √(s² − 4 det²))/2, s = ‖m‖²_F.
+Vec2 singular_values(const Mat2& m) {
+  const double s = m.squaredNorm(), det = m.determinant();
+  const double root = std::sqrt(std::max(0.0, s * s - 4.0 * det * det));
+  return {std::sqrt(0.5 * (s + root)), std::sqrt(std::max(0.0, 0.5 * (s - root)))};
+}
+
+/// Smallest singular value of B = Σⱼ Vⱼ ∇ᵢWᵢⱼ ⊗ rⱼᵢ at x[0] (the matrix Lᵢ inverts, eq. 8c).
+double correction_sigma_min(const Patch& p, const Kernel& k) {
+  Mat2 b = Mat2::Zero();
+  for (int j : p.nbrs) {
+    const Vec2 rij = p.x[0] - p.x[static_cast<std::size_t>(j)];
+    b -= kDx * kDx * kernel_gradient(rij, k) * rij.transpose();
+  }
+  return singular_values(b)(1);
+}
+
+TEST(SphOperators, CorrectedDivergenceIsExactForLinearVelocityWhereTheSupportResolvesBothDirections) {
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u(-10.0, 10.0);
   const Kernel k = test_kernel();
   double worst_uncorrected_truncated = 0.0;
+  int exact_truncated = 0;
   for (int trial = 0; trial < 30; ++trial) {
     const Vec2 xi(0.05, -0.3);
     const auto pts = jittered_lattice(xi, 0.3, rng);
@@ -254,14 +274,48 @@ TEST(SphOperators, CorrectedDivergenceIsExactForLinearVelocityOnJitteredAndTrunc
     const Vec2 u0(u(rng), u(rng));
     for (const std::vector<Vec2>* set : std::vector<const std::vector<Vec2>*>{&pts, &half, &below}) {
       const Patch p = make_patch(xi, *set, k.support());
-      // Same round-off reasoning as kRoundOff (L is a 2×2 inverse of a well-conditioned sum).
-      EXPECT_LT(divergence_error(p, k, kAll, G, u0, true), kRoundOff) << "trial " << trial;
+      // Exact (same round-off reasoning as kRoundOff: L is the inverse of a sum whose
+      // singular values are ≥ the floor) wherever B's smallest singular value reaches
+      // gradient_correction_floor: always on the full jittered support (σmin ≥ 0.59 over
+      // 2 000 draws), on most of the truncated ones. Below the floor the
+      // correction is deliberately partial (eq. 8c; tested on its own below).
+      if (correction_sigma_min(p, k) >= gradient_correction_floor) {
+        EXPECT_LT(divergence_error(p, k, kAll, G, u0, true), kRoundOff) << "trial " << trial;
+        exact_truncated += set != &pts;
+      } else {
+        EXPECT_NE(set, &pts) << "a full support fell below the floor, trial " << trial;
+      }
       if (set != &pts) worst_uncorrected_truncated = std::max(worst_uncorrected_truncated, divergence_error(p, k, kAll, G, u0, false));
     }
   }
-  // Without Lᵢ the plain SPH divergence is O(1) wrong on a truncated support, so the test
-  // above does see the correction at work.
+  // The truncated supports do exercise the exact branch, and without Lᵢ the plain SPH
+  // divergence is O(1) wrong on them, so the test sees the correction at work.
+  EXPECT_GT(exact_truncated, 20);
   EXPECT_GT(worst_uncorrected_truncated, 0.1);
+}
+
+TEST(SphOperators, GradientCorrectionInvertsAboveItsFloorAndIsBoundedBelowIt) {
+  // B = R(a) diag(σ₁, σ₂) R(b)ᵀ: Lᵢ is B⁻¹ when σ₂ ≥ floor; below it, Lᵢ B is the identity
+  // along the resolved right singular vector and σ₂/floor along the other, and ‖Lᵢ‖₂ ≤
+  // 1/floor whatever σ₂ (eq. 8c). Round-off: 2×2 products of O(1) entries, 1e-12.
+  const auto rot = [](double t) {
+    Mat2 r;
+    r << std::cos(t), -std::sin(t), std::sin(t), std::cos(t);
+    return r;
+  };
+  const double f = gradient_correction_floor;
+  for (const auto& [s1, s2] : std::vector<std::pair<double, double>>{
+           {1.0, 0.5}, {0.9, 1.01 * f}, {1.0, 0.99 * f}, {0.8, 0.05}, {1.0, 0.0}, {0.5 * f, 0.1 * f}}) {
+    const Mat2 ra = rot(0.3), rb = rot(-1.1);
+    const Mat2 b = ra * Vec2(s1, s2).asDiagonal() * rb.transpose();
+    const Mat2 l = invert_gradient_correction(b);
+    const Mat2 lb = l * b;
+    const Vec2 v1 = rb.col(0), v2 = rb.col(1);
+    EXPECT_NEAR((lb * v1 - std::min(1.0, s1 / f) * v1).norm(), 0.0, 1e-12) << s1 << ", " << s2;
+    EXPECT_NEAR((lb * v2 - std::min(1.0, s2 / f) * v2).norm(), 0.0, 1e-12) << s1 << ", " << s2;
+    EXPECT_LE(singular_values(l)(0), 1.0 / f + 1e-12) << s1 << ", " << s2;
+  }
+  EXPECT_EQ(invert_gradient_correction(Mat2::Zero()), Mat2::Identity());
 }
 
 /// Square lattice x = (a dx, b dx), point i at the origin (index 0); keeps points with keep(a, b).
@@ -272,6 +326,18 @@ Patch lattice_patch(const Kernel& k, Keep&& keep) {
     for (int b = -5; b <= 5; ++b)
       if ((a != 0 || b != 0) && keep(a, b)) pts.push_back(kDx * Vec2(a, b));
   return make_patch(Vec2::Zero(), pts, k.support());
+}
+
+TEST(SphOperators, GradientCorrectionIsExactOnALatticeFreeSurface) {
+  // A particle of a flat free surface on the lattice (neighbours at and below its row):
+  // σ(B) = 0.76 and 0.49, above the floor, so the surface of a still tank keeps the exact
+  // correction; the lattice's full support reads 0.97.
+  const Kernel k = test_kernel();
+  const Patch surface = lattice_patch(k, [](int, int b) { return b <= 0; });
+  EXPECT_GT(correction_sigma_min(surface, k), gradient_correction_floor);
+  Mat2 G;
+  G << 1.5, -2.0, 0.7, 3.0;
+  EXPECT_LT(divergence_error(surface, k, kAll, G, Vec2(0.2, -0.1), true), kRoundOff);
 }
 
 TEST(SphOperators, PositionDivergenceIsTwoInFullSupportAndBelowThresholdAtAFreeSurface) {

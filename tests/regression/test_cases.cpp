@@ -104,6 +104,30 @@ TEST(DamBreak, RunsPastTheObstacleImpactTo0p4s) {
   EXPECT_LT(reference(s, "front_vs_interfoam")["error"].get<double>(), 0.05);
 }
 
+/// The same run with settings that change only its step sequence or its shifting (issue #2,
+/// robustness): before the floor on the gradient correction (method.md 8c) and the fluid
+/// span of the wall rows (16d) each of these stopped with a blow-up diagnosis — ILU(0) at
+/// t = 0.317 s, shifting 1.8 at 0.314 s, output every 0.015 s at 0.384 s — while the
+/// 18-run census of cases/dam_break/robustness.sh now completes all 18 (docs/validation.md).
+/// On one thread, as in the census. Each must end "ok" at 0.4 s with the front within 5 %
+/// rms of interFoam (t ≤ 0.12 s).
+void expect_dam_break_completes(const std::string& out, const std::string& set) {
+  const json s = run_case("cases/dam_break/dam_break.yaml", out, "--threads 1 " + set);
+  ASSERT_EQ(s["status"], "ok") << set;
+  EXPECT_NEAR(s["simulated_time"].get<double>(), 0.4, 1e-9);
+  EXPECT_EQ(s["ppe_failures"].get<int>(), 0);
+  EXPECT_LT(reference(s, "front_vs_interfoam")["error"].get<double>(), 0.05);
+}
+TEST(DamBreak, RunsTo0p4sWithTheIlu0Preconditioner) {
+  expect_dam_break_completes("dam_break_ilu0", "--set fluid.solver.preconditioner=ilu0");
+}
+TEST(DamBreak, RunsTo0p4sWithShifting1p8) {
+  expect_dam_break_completes("dam_break_shift1p8", "--set fluid.shifting=1.8");
+}
+TEST(DamBreak, RunsTo0p4sWithOutputEvery15ms) {
+  expect_dam_break_completes("dam_break_out15ms", "--set time.output_interval=0.015");
+}
+
 /// Column height within 3 % rms of interFoam over t ≤ 0.4 s (issue #2; interFoam solves
 /// the same equations, and its air phase and the α = 0.5 vs top-particle + dx/2 column
 /// definitions differ by a few mm at most, ≈ 1 % of the column at the end).
