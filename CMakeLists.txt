@@ -61,8 +61,13 @@ target_link_libraries(isphbs_umfpack INTERFACE ${UMFPACK_LIBRARY})
 find_library(HYPRE_LIBRARY HYPRE)
 find_path(HYPRE_INCLUDE_DIR HYPRE.h PATH_SUFFIXES hypre)
 # The project is C++ only: MPI's C API through the CXX component, without the C++ bindings.
-set(MPI_CXX_SKIP_MPICXX ON)
-find_package(MPI QUIET COMPONENTS CXX)
+# MPI is looked for only with hypre present: OpenFOAM's Debian package (which the dam
+# break's side-by-side script installs) brings Open MPI's runtime without its headers, and
+# FindMPI then fails the whole configuration on its try_compile.
+if(HYPRE_LIBRARY AND HYPRE_INCLUDE_DIR)
+  set(MPI_CXX_SKIP_MPICXX ON)
+  find_package(MPI QUIET COMPONENTS CXX)
+endif()
 if(HYPRE_LIBRARY AND HYPRE_INCLUDE_DIR AND MPI_CXX_FOUND)
   set(ISPHBS_HYPRE_FOUND ON)
 else()

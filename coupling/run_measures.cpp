@@ -101,13 +101,16 @@ namespace {
 /// lands beside the wall above the column (seen in the dam break after t ≈ 0.27 s) or
 /// ahead of the front is not taken for the column or the front — the interFoam reference
 /// reads the crossing of α = 0.5 from the water body, which a lone droplet does not make.
-double fluid_extent(const ParticleSet& ps, double dx, int along, int across) {
+double fluid_extent(const ParticleSet& ps, double dx, int along, int across, const Eigen::AlignedBox2d& tank) {
+  const auto counts = [&](std::size_t i) {
+    return is_fluid(ps.kind[i]) && (tank.isEmpty() || tank.contains(ps.position[i]));
+  };
   double low = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < ps.size(); ++i)
-    if (is_fluid(ps.kind[i])) low = std::min(low, ps.position[i][across]);
+    if (counts(i)) low = std::min(low, ps.position[i][across]);
   std::vector<double> band;
   for (std::size_t i = 0; i < ps.size(); ++i)
-    if (is_fluid(ps.kind[i]) && ps.position[i][across] < low + 1.5 * dx) band.push_back(ps.position[i][along]);
+    if (counts(i) && ps.position[i][across] < low + 1.5 * dx) band.push_back(ps.position[i][along]);
   if (band.empty()) return -std::numeric_limits<double>::infinity();
   std::sort(band.begin(), band.end());
   double reach = band.front();
@@ -119,9 +122,13 @@ double fluid_extent(const ParticleSet& ps, double dx, int along, int across) {
 }
 }  // namespace
 
-double front_position(const ParticleSet& ps, double dx) { return fluid_extent(ps, dx, 0, 1); }
+double front_position(const ParticleSet& ps, double dx, const Eigen::AlignedBox2d& tank) {
+  return fluid_extent(ps, dx, 0, 1, tank);
+}
 
-double column_height(const ParticleSet& ps, double dx) { return fluid_extent(ps, dx, 1, 0); }
+double column_height(const ParticleSet& ps, double dx, const Eigen::AlignedBox2d& tank) {
+  return fluid_extent(ps, dx, 1, 0, tank);
+}
 
 double fluid_area(const ParticleSet& ps, const FluidParameters& fluid, double sigma0) {
   CellGrid grid;

@@ -5,6 +5,8 @@
 #include <span>
 #include <vector>
 
+#include <Eigen/Geometry>
+
 #include "coupling/body_model.h"
 #include "fluid/fluid_parameters.h"
 #include "fluid/particles.h"
@@ -38,11 +40,15 @@ double pressure_at(const ParticleSet& particles, const Vec2& point, const FluidP
 /// Leading edge of the fluid along the floor: the right-most particle among those within
 /// 1.5 dx of the lowest, plus dx/2 (the OpenFOAM reference crosses α = 0.5 there); the
 /// band ends at the first gap wider than 2 dx, so droplets ahead of it do not count.
-double front_position(const ParticleSet& particles, double dx);
+/// Fluid outside `tank` (the walls' bounding box; an empty box excludes nothing) is
+/// left out: spray that flew over a wall's top is no longer the tank's water.
+double front_position(const ParticleSet& particles, double dx, const Eigen::AlignedBox2d& tank);
 
 /// Height of the fluid at the left-most fluid column, plus dx/2; the column ends at the
-/// first gap wider than 2 dx, so droplets of spray above it do not count.
-double column_height(const ParticleSet& particles, double dx);
+/// first gap wider than 2 dx, so droplets of spray above it do not count. Fluid outside
+/// `tank` is left out, as for front_position: one drop above the left wall's top at
+/// x < 0 made the column of the dam break read 0.64 m at t = 0.34 s.
+double column_height(const ParticleSet& particles, double dx, const Eigen::AlignedBox2d& tank);
 
 /// Fluid area from the particle number density (eq. 23): V σ₀/σᵢ inside, V at the surface;
 /// NaN when the positions cannot be searched (non-finite, or scattered by a blow-up).

@@ -42,7 +42,7 @@ std::unique_ptr<SnapshotWriter> open_snapshots(const std::filesystem::path& dir,
 
 RunOutputs::RunOutputs(const std::filesystem::path& dir, const CaseConfig& c, const Scene& scene,
                        std::optional<double> restart_time, std::vector<std::string>& warnings)
-    : config_(c) {
+    : config_(c), tank_(scene.walls_box) {
   snapshots_ = open_snapshots(dir, c.output.fields, restart_time, warnings);
   if (!scene.bodies.empty())
     bodies_ = open_table(dir / "bodies.csv",
@@ -111,8 +111,8 @@ void RunOutputs::write_gauges(double time, const Scene& scene, RecordedSeries& r
 
 void RunOutputs::sample_every_step(double time, const ParticleSet& ps, RecordedSeries& recorded) const {
   const double dx = config_.fluid.dx;
-  if (wants_front_) recorded.add("front", time, front_position(ps, dx));
-  if (wants_column_) recorded.add("column_height", time, column_height(ps, dx));
+  if (wants_front_) recorded.add("front", time, front_position(ps, dx, tank_));
+  if (wants_column_) recorded.add("column_height", time, column_height(ps, dx, tank_));
 }
 
 }  // namespace isphbs

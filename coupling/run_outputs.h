@@ -45,6 +45,7 @@ class RunOutputs {
   std::unique_ptr<CsvTable> bodies_, moorings_, gauges_, probes_;
   std::map<std::string, std::size_t> body_index_;
   bool wants_front_ = false, wants_column_ = false;
+  Eigen::AlignedBox2d tank_;  ///< the walls' box, where the front and the column are read
 };
 
 }  // namespace isphbs

@@ -328,6 +328,7 @@ Scene build_scene(const LoadedCase& loaded) {
     }
     for (const Vec2& v : w.polyline) { lo = lo.cwiseMin(v); hi = hi.cwiseMax(v); }
   }
+  if (!c.walls.empty()) scene.walls_box = Eigen::AlignedBox2d(lo, hi);
   const double wall_top = hi.y();
   const auto wall_distance = [&](const Vec2& x) {
     double d = 1e300;

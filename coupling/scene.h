@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
+
 #include "bodies/joint.h"
 #include "bodies/mooring.h"
 #include "coupling/body_model.h"
@@ -40,6 +42,9 @@ struct Scene {
   std::vector<RelaxationZone> relaxation_zones;
   double still_water_level = 0.0;
   Vec2 domain_min = Vec2::Zero(), domain_max = Vec2::Zero();  ///< particles beyond are lost
+  /// Bounding box of the walls' polylines (empty without walls): the tank whose water the
+  /// front and column measures read (run_measures.h).
+  Eigen::AlignedBox2d walls_box;
   /// One line per thing built, for `isphbs check` and the log.
   std::vector<std::string> description;
   /// Settings the scene cannot honour in full; printed by `check` and `run`, kept in summary.json.
