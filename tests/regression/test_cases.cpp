@@ -108,7 +108,7 @@ TEST(DamBreak, RunsPastTheObstacleImpactTo0p4s) {
 /// robustness): before the floor on the gradient correction (method.md 8c) and the fluid
 /// span of the wall rows (16d) each of these stopped with a blow-up diagnosis — ILU(0) at
 /// t = 0.317 s, shifting 1.8 at 0.314 s, output every 0.015 s at 0.384 s — while the
-/// 18-run census of cases/dam_break/robustness.sh now completes all 18 (docs/validation.md).
+/// 18-run census of cases/dam_break/robustness.sh now completes 17 (docs/validation.md).
 /// On one thread, as in the census. Each must end "ok" at 0.4 s with the front within 5 %
 /// rms of interFoam (t ≤ 0.12 s).
 void expect_dam_break_completes(const std::string& out, const std::string& set) {
