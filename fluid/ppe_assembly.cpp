@@ -287,8 +287,8 @@ void assemble_ppe(const PpeInputs& in, const FluidParameters& p, double dt, PpeS
         if (!wet) {
           ++dry;
           row.add(i, 1.0);  // a dry wall carries the atmospheric pressure, P = 0
-        } else if (!m.singular && fluid_spans_wall_row(i, nbrs, ps, x, in.active, kernel) &&
-                   sum_c >= p.wall_row_quality * sum_abs) {
+        } else if (!m.singular && sum_c >= p.wall_row_quality * sum_abs &&
+                   fluid_spans_wall_row(i, nbrs, ps, x, in.active, kernel)) {
           double diag = 0.0;
           for (const Cached& e : cached) {
             const double c = e.v.x();

@@ -33,11 +33,12 @@ inline constexpr double gradient_correction_floor = 0.3;
 inline Mat2 invert_gradient_correction(const Mat2& b) {
   const double s = b.squaredNorm();
   if (!(s > 0.0) || !std::isfinite(s)) return Mat2::Identity();
+  // The common case, a support that resolves both directions, needs no decomposition.
+  if (singular_values(b)(1) >= gradient_correction_floor) return b.inverse();
   // BᵀB = V diag(σ²) Vᵀ (a symmetric 2×2 in closed form), uₖ = B vₖ / σₖ.
   Eigen::SelfAdjointEigenSolver<Mat2> eig;
   eig.computeDirect(b.transpose() * b);
   const Vec2 sigma = eig.eigenvalues().cwiseMax(0.0).cwiseSqrt();  // ascending
-  if (sigma(0) >= gradient_correction_floor) return b.inverse();
   const Vec2 v_max = eig.eigenvectors().col(1), v_min = eig.eigenvectors().col(0);
   const Vec2 u_max = b * v_max / sigma(1);
   // The weakest direction's uₖ: B vₖ/σₖ, or (σₖ ≈ 0) the unit vector orthogonal to u_max.

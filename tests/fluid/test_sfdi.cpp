@@ -238,13 +238,6 @@ double divergence_error(const Patch& p, const Kernel& k, Use&& use, const Mat2& 
   return std::abs(div - G.trace()) / G.norm();
 }
 
-/// Singular values (largest, smallest) of a 2×2: σ² = (s ± √(s² − 4 det²))/2, s = ‖m‖²_F.
-Vec2 singular_values(const Mat2& m) {
-  const double s = m.squaredNorm(), det = m.determinant();
-  const double root = std::sqrt(std::max(0.0, s * s - 4.0 * det * det));
-  return {std::sqrt(0.5 * (s + root)), std::sqrt(std::max(0.0, 0.5 * (s - root)))};
-}
-
 /// Smallest singular value of B = Σⱼ Vⱼ ∇ᵢWᵢⱼ ⊗ rⱼᵢ at x[0] (the matrix Lᵢ inverts, eq. 8c).
 double correction_sigma_min(const Patch& p, const Kernel& k) {
   Mat2 b = Mat2::Zero();
