@@ -14,6 +14,7 @@ resolved case.yaml when a run left no summary, e.g. because it was killed):
                                        interFoam, Martin & Moyce (1952), Koshizuka & Oka (1996);
                                        and front x (m) against t with interFoam (t <= 0.12 s)
                  dam_break_column.png  column height at the left wall (m) against t, interFoam
+                                       with no-slip (tutorial) and free-slip walls
                  dam_break_snapshots.png  particles at three times (--dam-times)
   standing_wave  standing_wave_gauge.png  gauge elevation against linear theory
                                        A cos(k x_g) cos(omega t), omega^2 = g k tanh(k d),
@@ -295,6 +296,7 @@ def plot_dam_break(name, runs, out, snap_times):
     g = runs[0].g
     tscale = np.sqrt(2 * g / a)
     foam = read_reference_csv(os.path.join(DAM_REF, "openfoam_interfoam_dambreak_tutorial.csv"))
+    slip = read_reference_csv(os.path.join(DAM_REF, "openfoam_interfoam_free_slip.csv"))
     mm = read_reference_csv(os.path.join(DAM_REF, "martin_moyce_1952_surge_front.csv"))
     ko = read_reference_csv(os.path.join(DAM_REF, "koshizuka_oka_1996_dam_front.csv"))
     cols = colours(len(runs))
@@ -309,7 +311,9 @@ def plot_dam_break(name, runs, out, snap_times):
         ax.plot(t * tscale, front / a, "-", color=col, marker=".", ms=4, label=lab)
         ax2.plot(t, front, "-", color=col, marker=".", ms=4, label=lab)
     ax.plot(foam["time"] * tscale, foam["front_x"] / a, "k-", lw=2, alpha=0.7,
-            label="interFoam (converged, t ≤ 0.12 s)")
+            label="interFoam, no-slip walls (t ≤ 0.12 s)")
+    ax.plot(slip["time"] * tscale, slip["front_x"] / a, "k--", lw=1.5, alpha=0.7,
+            label="interFoam, free-slip walls")
     for a_inch, marker in ((1.125, "o"), (2.25, "s")):
         m = np.isclose(mm["a_inch"], a_inch)
         ax.plot(mm["T"][m], mm["Z"][m], marker, mfc="none", color="tab:blue",
@@ -327,7 +331,8 @@ def plot_dam_break(name, runs, out, snap_times):
     ax.set_title(f"dam break surge front, a = {a:g} m")
     ax.legend(fontsize=7)
     ax.grid(alpha=0.3)
-    ax2.plot(foam["time"], foam["front_x"], "k-", lw=2, alpha=0.7, label="interFoam")
+    ax2.plot(foam["time"], foam["front_x"], "k-", lw=2, alpha=0.7, label="interFoam, no-slip walls")
+    ax2.plot(slip["time"], slip["front_x"], "k--", lw=1.5, alpha=0.7, label="interFoam, free-slip walls")
     ax2.set_xlim(0, 0.16)
     ax2.set_ylim(a - 0.005, 0.32)
     ax2.axhline(0.292, color="0.5", ls="--", lw=0.8)
@@ -346,7 +351,9 @@ def plot_dam_break(name, runs, out, snap_times):
         t, _, column = measured[id(run)]
         ax.plot(t, column, "-", color=col, marker=".", ms=4,
                 label=run.label(f", a/dx = {a / run.dx:.0f}"))
-    ax.plot(foam["time"], foam["column_height"], "k-", lw=2, alpha=0.7, label="interFoam")
+    ax.plot(foam["time"], foam["column_height"], "k-", lw=2, alpha=0.7, label="interFoam, no-slip walls")
+    ax.plot(slip["time"], slip["column_height"], "k--", lw=1.5, alpha=0.7,
+            label="interFoam, free-slip walls (the reference)")
     ax.set_xlabel("t (s)")
     ax.set_ylabel("column height at the left wall (m)")
     ax.set_title(f"dam break column height (initial 2a = {2 * a:g} m)")

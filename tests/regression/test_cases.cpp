@@ -95,45 +95,49 @@ TEST(DamBreak, FrontAndColumnFollowConvergedVofUntilTheObstacle) {
 /// Dam break past the obstacle impact to t = 0.4 s (issue #2). Until the weak-wall-row
 /// extrapolation (method.md 16b–16c) the run stopped with a blow-up diagnosis between 0.13
 /// and 0.33 s: spray at the obstacle's corner made a Neumann row nearly singular. The run
-/// must now end "ok" at 0.4 s, with no PPE failure and the front still within 5 % rms of
-/// interFoam for t ≤ 0.12 s.
-TEST(DamBreak, RunsPastTheObstacleImpactTo0p4s) {
-  const json s = run_case("cases/dam_break/dam_break.yaml", "dam_break_0p4");
-  ASSERT_EQ(s["status"], "ok");
+/// must now end "ok" at 0.4 s, with no PPE failure, the front within 5 % rms of interFoam
+/// for t ≤ 0.12 s (issue #2's figure) and the column height within 3 % rms of the free-slip
+/// interFoam for t ≤ 0.4 s (issue #2's figure; the disabled test below says why the
+/// free-slip one). The reference is the free-slip interFoam at a/h = 80, whose own error is
+/// well inside those figures: at a/h = 40 it differs from it by 0.40 % rms in the column
+/// (1.05 % at most) and 0.83 % rms in the front (docs/validation.md).
+void expect_dam_break_follows_vof(const std::string& out, const std::string& set) {
+  const json s = run_case("cases/dam_break/dam_break.yaml", out, set);
+  ASSERT_EQ(s["status"], "ok") << set;
+  EXPECT_NEAR(s["simulated_time"].get<double>(), 0.4, 1e-9);
   EXPECT_EQ(s["ppe_failures"].get<int>(), 0);
   EXPECT_LT(reference(s, "front_vs_interfoam")["error"].get<double>(), 0.05);
+  EXPECT_LT(reference(s, "front_vs_interfoam_free_slip")["error"].get<double>(), 0.05);
+  EXPECT_LT(reference(s, "column_vs_interfoam_free_slip")["error"].get<double>(), 0.03);
 }
+TEST(DamBreak, RunsTo0p4sFollowingTheFreeSlipVof) { expect_dam_break_follows_vof("dam_break_0p4", ""); }
 
 /// The same run with settings that change only its step sequence or its shifting (issue #2,
 /// robustness): before the floor on the gradient correction (method.md 8c) and the fluid
 /// span of the wall rows (16d) each of these stopped with a blow-up diagnosis — ILU(0) at
 /// t = 0.317 s, shifting 1.8 at 0.314 s, output every 0.015 s at 0.384 s — while the
 /// 18-run census of cases/dam_break/robustness.sh now completes 17 (docs/validation.md).
-/// On one thread, as in the census. Each must end "ok" at 0.4 s with the front within 5 %
-/// rms of interFoam (t ≤ 0.12 s).
-void expect_dam_break_completes(const std::string& out, const std::string& set) {
-  const json s = run_case("cases/dam_break/dam_break.yaml", out, "--threads 1 " + set);
-  ASSERT_EQ(s["status"], "ok") << set;
-  EXPECT_NEAR(s["simulated_time"].get<double>(), 0.4, 1e-9);
-  EXPECT_EQ(s["ppe_failures"].get<int>(), 0);
-  EXPECT_LT(reference(s, "front_vs_interfoam")["error"].get<double>(), 0.05);
-}
+/// On one thread, as in the census; the same assertions as the case file's own settings.
 TEST(DamBreak, RunsTo0p4sWithTheIlu0Preconditioner) {
-  expect_dam_break_completes("dam_break_ilu0", "--set fluid.solver.preconditioner=ilu0");
+  expect_dam_break_follows_vof("dam_break_ilu0", "--threads 1 --set fluid.solver.preconditioner=ilu0");
 }
 TEST(DamBreak, RunsTo0p4sWithShifting1p8) {
-  expect_dam_break_completes("dam_break_shift1p8", "--set fluid.shifting=1.8");
+  expect_dam_break_follows_vof("dam_break_shift1p8", "--threads 1 --set fluid.shifting=1.8");
 }
 TEST(DamBreak, RunsTo0p4sWithOutputEvery15ms) {
-  expect_dam_break_completes("dam_break_out15ms", "--set time.output_interval=0.015");
+  expect_dam_break_follows_vof("dam_break_out15ms", "--threads 1 --set time.output_interval=0.015");
 }
 
-/// Column height within 3 % rms of interFoam over t ≤ 0.4 s (issue #2; interFoam solves
-/// the same equations, and its air phase and the α = 0.5 vs top-particle + dx/2 column
-/// definitions differ by a few mm at most, ≈ 1 % of the column at the end).
-// DISABLED — known gap (docs/validation.md): the run now reaches 0.4 s, but the column
-// falls 5–8 % below interFoam after t ≈ 0.3 s (rms 3.6–4.9 % over t ≤ 0.4 s, depending on
-// the step sequence); enable when it passes.
+/// Column height within 3 % rms of the tutorial's interFoam (no-slip walls) over t ≤ 0.4 s,
+/// issue #2's item as first written.
+// DISABLED — not a defect of isphbs (docs/validation.md, "The column at the left wall: a
+// no-slip contact line"): on no-slip walls interFoam holds the receding contact line back,
+// and the water in the first two or three cells from the left wall stands up to 13 % above
+// the water further out (t = 0.4 s, a/h = 40; two or three cells at a/h = 80 too, so its
+// width is the mesh's); with free-slip walls that rise is gone, the wall column is 9 % lower
+// at 0.4 s, and isphbs follows it (1.0 % rms, RunsTo0p4sFollowingTheFreeSlipVof). Away from
+// the wall the two interFoam runs agree. Against the no-slip column isphbs reads 2.5, 3.8 and 3.8 % at
+// a/dx = 20, 40 and 80: refining does not close a gap that is the contact line's.
 TEST(DamBreak, DISABLED_ColumnFollowsConvergedVofTo0p4s) {
   const json s = run_case("cases/dam_break/dam_break.yaml", "dam_break_column_0p4");
   ASSERT_EQ(s["status"], "ok");

@@ -32,7 +32,10 @@
 # DT_MAX (0.002 s; empty: no lifted-cap runs), DEFAULT_POLICY_RES ("20"; empty: none),
 # PNG (plot path), PYTHON (/usr/bin/python3), SPH_SET (space-separated KEY=VALUE overrides
 # passed to every isphbs run as --set, e.g. "fluid.solver.preconditioner=ilu0"; default none:
-# the case file as it is). Not part of the tests or CI. About 7 min on
+# the case file as it is), WALLS (noSlip, the tutorial's walls, compared with the case's
+# reference front_vs_interfoam; slip: free-slip walls for interFoam, compared with
+# front_vs_interfoam_free_slip, docs/validation.md "The column at the left wall"). Not part
+# of the tests or CI. About 7 min on
 # the project's 2 cores at load 7-9 (mostly the isphbs a/80 runs).
 
 set -u
@@ -52,6 +55,12 @@ DT_MAX=${DT_MAX-0.002}
 DEFAULT_POLICY_RES=${DEFAULT_POLICY_RES-"20"}
 PNG=${PNG:-$REPO/docs/img/side_by_side_dam_break.png}
 SPH_SET=${SPH_SET:-}
+WALLS=${WALLS:-noSlip}
+case $WALLS in
+    noSlip) REFERENCE=front_vs_interfoam ;;
+    slip) REFERENCE=front_vs_interfoam_free_slip ;;
+    *) echo "run.sh: WALLS must be noSlip or slip, not '$WALLS'" >&2; exit 2 ;;
+esac
 SBS="$PYTHON $HERE/side_by_side.py"
 
 if [ ! -x "$ISPHBS" ]; then
@@ -87,7 +96,7 @@ lane_openfoam() {
         h=$($PYTHON -c "print('%.8g' % ($A / $n))")
         d=$OUT/openfoam/a_$n
         rm -rf "$d"; mkdir -p "$d"
-        $SBS foam-case "$CASE" "$d" "$h" "$END" > /dev/null || { echo "foam-case failed ($d)" >&2; continue; }
+        $SBS foam-case "$CASE" "$d" "$h" "$END" --walls "$WALLS" > /dev/null || { echo "foam-case failed ($d)" >&2; continue; }
         timed blockMesh "$d" blockMesh
         timed setFields "$d" setFields
         timed interFoam "$d" interFoam
@@ -140,4 +149,4 @@ for d in "$OUT"/openfoam/a_*; do
     postProcess -case "$d" -func writeCellCentres -time 0 > "$d/log.writeCellCentres" 2>&1 &&
         $SBS foam-front "$d" "$d/front.csv"
 done
-$SBS report "$OUT" "$CASE" "$PNG"
+$SBS report "$OUT" "$CASE" "$PNG" "$REFERENCE"

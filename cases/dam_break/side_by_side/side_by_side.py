@@ -1,10 +1,19 @@
 #!/usr/bin/python3
 """Side-by-side dam break, isphbs against OpenFOAM interFoam (issue #5). Used by run.sh.
 
-  side_by_side.py foam-case CASE.yaml DIR H END   write an interFoam case of the YAML's geometry
+  side_by_side.py foam-case CASE.yaml DIR H END [--walls noSlip|slip] [--write-interval S]
+                                                  write an interFoam case of the YAML's geometry
   side_by_side.py foam-front DIR OUT.csv          front x(t) from the written alpha.water fields
   side_by_side.py foam-column DIR OUT.csv         column height y(t) at the left wall, likewise
-  side_by_side.py report OUT_DIR CASE.yaml PNG    error against the case's reference, table, plot
+  side_by_side.py foam-reference DIR OUT.csv      both, as a reference csv (time, front_x,
+                                                  column_height) with a header saying how
+  side_by_side.py wall-profile PNG TIMES FOAM_DIR... [--isphbs RUN_DIR]
+                                                  the water depth over the first cells from the
+                                                  left wall at the given times (comma-separated),
+                                                  interFoam runs and an isphbs run, plotted
+  side_by_side.py report OUT_DIR CASE.yaml PNG [REFERENCE]
+                                                  error against the case's front reference
+                                                  (the first, or the one named), table, plot
 
 The interFoam case is generated here from the isphbs case file: the water column is
 fluid.blocks[0].box, the tank and the floor obstacle come from walls[0].polyline (a floor
@@ -14,7 +23,10 @@ setFields fills the column exactly at every resolution (no staircase in the init
 Water/air properties other than the water viscosity are those of the reference computation
 (cases/dam_break/reference/openfoam_interfoam_dambreak_tutorial.csv: air rho 1, nu 1.48e-5,
 surface tension 0.07); solver settings are interFoam's usual laminar ones (maxCo 1, PIMPLE
-with 3 pressure correctors, MULES).
+with 3 pressure correctors, MULES). The walls are no-slip, as in the tutorial, unless
+`--walls slip`: the free-slip interFoam is the reference for the column height at the left
+wall, where a no-slip wall holds back the receding contact line (docs/validation.md, "The
+column at the left wall: a no-slip contact line").
 """
 import csv
 import glob
@@ -23,6 +35,7 @@ import math
 import os
 import sys
 
+import numpy as np
 import yaml
 
 HEADER = """FoamFile
@@ -117,7 +130,7 @@ def block_mesh(geo, h):
     return body, cells
 
 
-def foam_case(case_path, out, h, end):
+def foam_case(case_path, out, h, end, walls_bc="noSlip", write_interval=0.005):
     geo = geometry(case_path)
     mesh, cells = block_mesh(geo, h)
     foam_file(f"{out}/system/blockMeshDict", "dictionary", "blockMeshDict", mesh)
@@ -129,7 +142,7 @@ stopAt endTime;
 endTime {end};
 deltaT 1e-4;
 writeControl adjustableRunTime;
-writeInterval 0.005;
+writeInterval {write_interval};
 purgeWrite 0;
 writeFormat ascii;
 writePrecision 8;
@@ -202,12 +215,12 @@ sigma 0.07;
 
     field("alpha.water", "volScalarField", "[0 0 0 0 0 0 0]", "0", "type zeroGradient;",
           "type inletOutlet; inletValue uniform 0; value uniform 0;")
-    field("U", "volVectorField", "[0 1 -1 0 0 0 0]", "(0 0 0)", "type noSlip;",
+    field("U", "volVectorField", "[0 1 -1 0 0 0 0]", "(0 0 0)", f"type {walls_bc};",
           "type pressureInletOutletVelocity; value uniform (0 0 0);")
     field("p_rgh", "volScalarField", "[1 -1 -2 0 0 0 0]", "0", "type fixedFluxPressure; value uniform 0;",
           "type totalPressure; p0 uniform 0; value uniform 0;")
     with open(f"{out}/case.json", "w") as f:
-        json.dump({"h": h, "cells": cells, "end": end, "geometry": geo}, f, indent=1)
+        json.dump({"h": h, "cells": cells, "end": end, "walls": walls_bc, "geometry": geo}, f, indent=1)
     print(cells)
 
 
@@ -232,11 +245,11 @@ def read_internal(path):
     return vals, None
 
 
-def foam_crossing(out, csv_path, along, name):
+def foam_crossing(out, along):
     """alpha.water = 0.5 crossing(t) along the first line of cell centres next to a wall,
     walking from that wall over the contiguous water (linear between centres): along = 0,
     the bottom row (the front x); along = 1, the column of cells at the left wall (the
-    column height y)."""
+    column height y). A list of (t, crossing)."""
     across = 1 - along
     centres, _ = read_internal(f"{out}/0/C")
     low = min(c[across] for c in centres)
@@ -257,8 +270,119 @@ def foam_crossing(out, csv_path, along, name):
                 break
             prev = (xc, a)
         rows.append((t, x))
+    return rows
+
+
+def write_crossing(out, csv_path, along, name):
     with open(csv_path, "w") as f:
-        f.write(f"time,{name}\n" + "".join(f"{t:.6g},{x:.6g}\n" for t, x in rows))
+        f.write(f"time,{name}\n" + "".join(f"{t:.6g},{x:.6g}\n" for t, x in foam_crossing(out, along)))
+
+
+def foam_reference(out, csv_path):
+    """The front and the column of an interFoam run as a reference csv in the layout of
+    cases/dam_break/reference/openfoam_interfoam_dambreak_tutorial.csv; the front is left
+    empty once it has reached the obstacle, where it is no longer the front along the floor."""
+    with open(f"{out}/case.json") as f:
+        meta = json.load(f)
+    geo = meta["geometry"]
+    front = dict(foam_crossing(out, 0))
+    column = foam_crossing(out, 1)
+    a = geo["col_x"] - geo["x0"]
+    with open(csv_path, "w") as f:
+        f.write(f"# 2D dam break computed with OpenFOAM v1912 interFoam (Debian package) by side_by_side.py foam-case:\n"
+                f"# {meta['cells']} cells, h = {meta['h']:g} m (a/h = {a / meta['h']:.0f}), walls {meta['walls']} for U, "
+                f"laminar, nu_water {geo['nu']:g}, air rho 1 nu 1.48e-5, surface tension 0.07.\n"
+                f"# Geometry (m): tank {geo['x1'] - geo['x0']:g} x {geo['y1'] - geo['y0']:g}, column {a:g} x "
+                f"{geo['col_y'] - geo['y0']:g}, obstacle {geo['obs_x0']:g}..{geo['obs_x1']:g} x {geo['obs_h']:g}.\n"
+                "# front_x: alpha.water = 0.5 crossing along the first row of cell centres above the floor, empty once it\n"
+                "# has reached the obstacle; column_height: the same crossing up the first column of cell centres at the\n"
+                "# left wall (h/2 from it).\n")
+        f.write("time,front_x,column_height\n")
+        for t, y in column:
+            x = front.get(t, float("nan"))
+            xs = f"{x:.6g}" if math.isfinite(x) and x < geo["obs_x0"] else ""
+            f.write(f"{t:.6g},{xs},{y:.6g}\n")
+
+
+def foam_depth_near_wall(out, t, width):
+    """Water depth sum(alpha dy) of each column of cells whose centre is within `width` of
+    the left wall at time t: (x of the column centres, depths)."""
+    centres, _ = read_internal(f"{out}/0/C")
+    volumes, _ = read_internal(f"{out}/0/V")
+    alpha, uniform = read_internal(f"{out}/{t:g}/alpha.water")
+    with open(f"{out}/case.json") as f:
+        geo = json.load(f)["geometry"]
+    columns = {}
+    for (x, _, _), v, a in zip(centres, volumes, alpha):
+        if x - geo["x0"] < width:
+            s = columns.setdefault(round(x, 9), [0.0, 0.0])
+            s[0] += v
+            s[1] += v * a
+    xs = sorted(columns)
+    # every column spans the tank's height there (no obstacle near the left wall): its cells'
+    # volume over that height is its width x thickness, and the water's share of it the depth.
+    return xs, [columns[x][1] / columns[x][0] * (geo["y1"] - geo["y0"]) for x in xs]
+
+
+def sph_depth_near_wall(run, t, width):
+    """Top fluid particle + dx/2 of the contiguous water in a 2 dx wide strip centred every dx
+    from the left wall, at the snapshot nearest t (the column measure of
+    coupling/run_measures.h, strip by strip; a strip as narrow as dx can miss a particle
+    column and read a gap)."""
+    import h5py
+    with open(f"{run}/case.yaml") as f:
+        c = yaml.safe_load(f)
+    dx = float(c["fluid"]["dx"])
+    x0 = min(p[0] for p in c["walls"][0]["polyline"])
+    with h5py.File(f"{run}/particles.h5", "r", locking=False) as h:
+        snaps = h["snapshots"]
+        name = min(snaps, key=lambda n: abs(snaps[n].attrs["time"] - t))
+        pos, kind = snaps[name]["position"][()], snaps[name]["kind"][()]
+    pos = pos[kind == 0]
+    xs, ys = [], []
+    for k in range(int(width / dx)):
+        mid = x0 + (k + 0.5) * dx
+        strip = pos[np.abs(pos[:, 0] - mid) < dx]
+        if len(strip):
+            xs.append(mid)
+            ys.append(reach_of(strip[:, 1], dx) + 0.5 * dx)
+    return xs, ys
+
+
+def reach_of(values, dx):
+    """End of the contiguous band of sorted values (a gap wider than 2 dx ends it)."""
+    values = sorted(values)
+    reach = values[0]
+    for v in values[1:]:
+        if v - reach > 2.0 * dx:
+            break
+        reach = v
+    return reach
+
+
+def wall_profile(png, times, foam_dirs, sph_run, width=0.06):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(1, len(times), figsize=(4.2 * len(times), 4), constrained_layout=True, squeeze=False)
+    for ax, t in zip(axes[0], times):
+        for k, d in enumerate(foam_dirs):
+            with open(f"{d}/case.json") as f:
+                meta = json.load(f)
+            xs, ys = foam_depth_near_wall(d, t, width)
+            ax.plot(1000 * np.asarray(xs), ys, "o-" if meta["walls"] == "noSlip" else "s--", ms=3, color=f"C{k}",
+                    label=f"interFoam, {meta['walls']} walls, h = {1000 * meta['h']:.2f} mm")
+        if sph_run:
+            xs, ys = sph_depth_near_wall(sph_run, t, width)
+            ax.plot(1000 * np.asarray(xs), ys, "^:", ms=3, color="C3", label="isphbs (top particle + dx/2 per dx strip)")
+        ax.set_title(f"t = {t:g} s", fontsize=9)
+        ax.set_xlabel("distance from the left wall (mm)")
+        ax.grid(alpha=0.3)
+    axes[0][0].set_ylabel("water depth (m)")
+    axes[0][0].legend(fontsize=7)
+    fig.suptitle("Dam break: the water next to the left wall (interFoam: sum of alpha dy per column of cells)", fontsize=10)
+    fig.savefig(png, dpi=110)
+    print(png)
 
 
 def interpolate(series, t):
@@ -340,7 +464,6 @@ def sph_front_snapshots(d, dx):
     """isphbs front at its snapshots, as coupling/run_measures.cpp: the contiguous reach of the
     fluid particles within 1.5 dx of the lowest one, plus dx/2."""
     import h5py
-    import numpy as np
     ts, xs = [], []
     try:
         f = h5py.File(f"{d}/particles.h5", "r")
@@ -363,10 +486,13 @@ def sph_front_snapshots(d, dx):
     return ts, xs
 
 
-def report(out, case, png):
+def report(out, case, png, ref_name=None):
     with open(case) as f:
         c = yaml.safe_load(f)
-    ref = next(r for r in c["reference"] if r["quantity"] == "front")
+    refs = [r for r in c["reference"] if r["quantity"] == "front" and ref_name in (None, r["name"])]
+    if not refs:
+        sys.exit(f"side_by_side: {case} has no front reference{' named ' + ref_name if ref_name else ''}")
+    ref = refs[0]
     ref_csv = os.path.join(os.path.dirname(case), ref["file"])
     t_min, t_max = ref.get("t_min", 0.0), ref["t_max"]
     box = c["fluid"]["blocks"][0]["box"]
@@ -400,7 +526,7 @@ def report(out, case, png):
             continue
         with open(f"{d}/summary.json") as f:
             s = json.load(f)
-        fr = next(x for x in s["references"] if x["quantity"] == "front")
+        fr = next(x for x in s["references"] if x["name"] == ref["name"])
         n_over = run["a_over_dx"]
         sph.append({"dir": d, "a_over_dx": n_over, "dx": a / n_over, "threads": run["threads"],
                     "omp": run.get("omp_wait_policy", "default"),
@@ -495,7 +621,7 @@ def report(out, case, png):
                             xytext=(4, -10), fontsize=7)
     ax.set_xlabel("time (s)")
     ax.set_ylabel(f"front error, rms relative, t ≤ {t_max:g} s (%)")
-    ax.set_title("Dam break: front error against the converged interFoam", fontsize=9)
+    ax.set_title(f"Dam break: front error against the reference {ref['name']}", fontsize=9)
     ax.grid(True, which="both", alpha=0.3)
     from matplotlib.ticker import FuncFormatter
     ax.yaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
@@ -505,7 +631,7 @@ def report(out, case, png):
     with open(ref_csv) as f:
         rr = [(float(r["time"]), float(r["front_x"])) for r in csv.DictReader(l for l in f if not l.startswith("#"))
               if r["front_x"] not in ("", None) and float(r["time"]) <= t_max + 0.01]
-    bx.plot([p[0] for p in rr], [p[1] for p in rr], "k*", ms=8, label="reference (converged interFoam)")
+    bx.plot([p[0] for p in rr], [p[1] for p in rr], "k*", ms=8, label=f"reference ({ref['name']})")
     for k, r in enumerate(foam):
         bx.plot([p[0] for p in r["front"]], [p[1] for p in r["front"]], "-", color=plt.cm.Blues(0.35 + 0.65 * k / max(1, len(foam) - 1)),
                 lw=1, label=f"interFoam a/h={r['a_over_h']:.0f}")
@@ -526,13 +652,27 @@ def report(out, case, png):
 
 if __name__ == "__main__":
     cmd = sys.argv[1] if len(sys.argv) > 1 else ""
-    if cmd == "foam-case" and len(sys.argv) == 6:
-        foam_case(sys.argv[2], sys.argv[3], float(sys.argv[4]), float(sys.argv[5]))
+    if cmd == "foam-case" and len(sys.argv) in (6, 8, 10):
+        opts = dict(zip(sys.argv[6::2], sys.argv[7::2]))
+        if set(opts) - {"--walls", "--write-interval"} or opts.get("--walls", "noSlip") not in ("noSlip", "slip"):
+            sys.exit(__doc__)
+        foam_case(sys.argv[2], sys.argv[3], float(sys.argv[4]), float(sys.argv[5]),
+                  opts.get("--walls", "noSlip"), float(opts.get("--write-interval", 0.005)))
     elif cmd == "foam-front" and len(sys.argv) == 4:
-        foam_crossing(sys.argv[2], sys.argv[3], 0, "front_x")
+        write_crossing(sys.argv[2], sys.argv[3], 0, "front_x")
     elif cmd == "foam-column" and len(sys.argv) == 4:
-        foam_crossing(sys.argv[2], sys.argv[3], 1, "column_height")
-    elif cmd == "report" and len(sys.argv) == 5:
-        report(sys.argv[2], sys.argv[3], sys.argv[4])
+        write_crossing(sys.argv[2], sys.argv[3], 1, "column_height")
+    elif cmd == "foam-reference" and len(sys.argv) == 4:
+        foam_reference(sys.argv[2], sys.argv[3])
+    elif cmd == "wall-profile" and len(sys.argv) >= 5:
+        args = sys.argv[4:]
+        sph_run = None
+        if "--isphbs" in args:
+            k = args.index("--isphbs")
+            sph_run = args[k + 1] if k + 1 < len(args) else sys.exit(__doc__)
+            args = args[:k] + args[k + 2:]
+        wall_profile(sys.argv[2], [float(t) for t in sys.argv[3].split(",")], args, sph_run)
+    elif cmd == "report" and len(sys.argv) in (5, 6):
+        report(sys.argv[2], sys.argv[3], sys.argv[4], sys.argv[5] if len(sys.argv) == 6 else None)
     else:
         sys.exit(__doc__)
