@@ -30,7 +30,8 @@ did not end "ok" carries its status in the legend. Front and column height are m
 from the snapshots as the solver's reference comparison does (contiguous band: the first
 gap wider than 2 dx ends it): front = max x of the fluid
 particles within 1.5 dx of the lowest fluid particle, + dx/2; column = max y of the fluid
-particles within 1.5 dx of the left-most one, + dx/2 (dx = fluid.dx of the run's case.yaml).
+particles within 1.5 dx of the left-most one, + dx/2 (dx = fluid.dx of the run's case.yaml),
+both over the fluid inside the walls' bounding box.
 """
 
 import argparse
@@ -268,10 +269,16 @@ def contiguous_reach(values, dx):
 def front_and_column(run):
     """Times, front x and column height from every snapshot of a run."""
     times = rp.snapshot_times(run.path)
+    walls = walls_of(run.case)
+    tank = (np.min([w.min(axis=0) for w in walls], axis=0), np.max([w.max(axis=0) for w in walls], axis=0)) if walls else ()
     front, column = [], []
     for i in range(len(times)):
         snap = rp.snapshot(run.path, i)
         pos = snap["position"][snap["kind"] == rp.FLUID]
+        # Only the water inside the walls' bounding box, as coupling/run_measures.h: spray
+        # that flew over the left wall's top would otherwise be the column's left-most drop.
+        if len(tank):
+            pos = pos[np.all((pos >= tank[0]) & (pos <= tank[1]), axis=1)]
         if len(pos) == 0:
             front.append(np.nan)
             column.append(np.nan)

@@ -132,9 +132,9 @@ TEST(DamBreak, RunsTo0p4sWithOutputEvery15ms) {
 /// issue #2's item as first written.
 // DISABLED — not a defect of isphbs (docs/validation.md, "The column at the left wall: a
 // no-slip contact line"): on no-slip walls interFoam holds the receding contact line back,
-// and the water in the first two or three cells from the left wall stands up to 13 % above
-// the water further out (t = 0.4 s, a/h = 40; two or three cells at a/h = 80 too, so its
-// width is the mesh's); with free-slip walls that rise is gone, the wall column is 9 % lower
+// and the water in the first cells from the left wall stands up to 14 % above the water
+// further out (t = 0.4 s, a/h = 40; two cells wide at a/h = 40 and at 80, so its width is
+// the mesh's); with free-slip walls that rise is gone, the wall column is 9 % lower
 // at 0.4 s, and isphbs follows it (1.0 % rms, RunsTo0p4sFollowingTheFreeSlipVof). Away from
 // the wall the two interFoam runs agree. Against the no-slip column isphbs reads 2.5, 3.8 and 3.8 % at
 // a/dx = 20, 40 and 80: refining does not close a gap that is the contact line's.
