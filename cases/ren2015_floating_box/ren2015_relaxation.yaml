@@ -38,6 +38,7 @@ output:
   fields: [velocity, pressure]
 # Measured (dx = 0.02, docs/validation.md): heave +3.4 %, roll -5.8 % off the piston case at
 # the same dx with output every 0.1 s, +13.5 % and -39 % off it with this file's 0.05 s (the
-# piston case's dx = 0.02 step-sequence sensitivity); 448 s against 519 s. At dx = 0.01 the
-# run stops at t = 4.63 s (body acceleration; the box heeled 16 deg), where the piston case
-# runs its 9 s. The heave range is modulated late in the run.
+# piston case's dx = 0.02 step-sequence sensitivity); 448 s against 519 s. At dx = 0.01
+# (session 15) it runs its 9 s: heave -1.7 % and roll -1.6 % off the piston case over the
+# same four periods, 5 325 s against 6 162 s; the heave fades in the last period (-21 %),
+# the box 0.7 m from the absorber.
