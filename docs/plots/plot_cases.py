@@ -254,18 +254,6 @@ def plot_still_water(name, runs, out):
 
 # ---------------------------------------------------------------------------- dam break
 
-def contiguous_reach(values, dx):
-    """End of the contiguous band: sorted values, stopping at the first gap wider than
-    2 dx (as coupling/run_measures.cpp does, so detached droplets do not count)."""
-    v = np.sort(values)
-    reach = v[0]
-    for x in v[1:]:
-        if x - reach > 2.0 * dx:
-            break
-        reach = x
-    return reach
-
-
 def front_and_column(run):
     """Times, front x and column height from every snapshot of a run."""
     times = rp.snapshot_times(run.path)
@@ -284,9 +272,9 @@ def front_and_column(run):
             column.append(np.nan)
             continue
         low = pos[:, 1] <= pos[:, 1].min() + 1.5 * run.dx
-        front.append(contiguous_reach(pos[low, 0], run.dx) + 0.5 * run.dx)
+        front.append(rp.contiguous_reach(pos[low, 0], run.dx) + 0.5 * run.dx)
         left = pos[:, 0] <= pos[:, 0].min() + 1.5 * run.dx
-        column.append(contiguous_reach(pos[left, 1], run.dx) + 0.5 * run.dx)
+        column.append(rp.contiguous_reach(pos[left, 1], run.dx) + 0.5 * run.dx)
     return times, np.array(front), np.array(column)
 
 

@@ -95,3 +95,16 @@ def rows_where(table, **equal):
     for column, value in equal.items():
         keep &= table[column] == value
     return {name: values[keep] for name, values in table.items()}
+
+
+def contiguous_reach(values, dx):
+    """End of the contiguous band of values: sorted, stopping at the first gap wider than
+    2 dx (as coupling/run_measures.cpp does for the front and the column, so detached
+    droplets do not count)."""
+    v = np.sort(np.asarray(values))
+    reach = v[0]
+    for x in v[1:]:
+        if x - reach > 2.0 * dx:
+            break
+        reach = x
+    return reach

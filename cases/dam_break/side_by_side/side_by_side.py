@@ -38,6 +38,9 @@ import sys
 import numpy as np
 import yaml
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "docs", "plots"))
+import read_particles as rp  # noqa: E402  (the project's reader of isphbs runs)
+
 HEADER = """FoamFile
 {{
     version 2.0;
@@ -329,35 +332,20 @@ def sph_depth_near_wall(run, t, width):
     from the left wall, at the snapshot nearest t (the column measure of
     coupling/run_measures.h, strip by strip; a strip as narrow as dx can miss a particle
     column and read a gap)."""
-    import h5py
     with open(f"{run}/case.yaml") as f:
         c = yaml.safe_load(f)
     dx = float(c["fluid"]["dx"])
     x0 = min(p[0] for p in c["walls"][0]["polyline"])
-    with h5py.File(f"{run}/particles.h5", "r", locking=False) as h:
-        snaps = h["snapshots"]
-        name = min(snaps, key=lambda n: abs(snaps[n].attrs["time"] - t))
-        pos, kind = snaps[name]["position"][()], snaps[name]["kind"][()]
-    pos = pos[kind == 0]
+    snap = rp.snapshot(run, rp.nearest_snapshot(run, t))
+    pos = snap["position"][snap["kind"] == rp.FLUID]
     xs, ys = [], []
     for k in range(int(width / dx)):
         mid = x0 + (k + 0.5) * dx
         strip = pos[np.abs(pos[:, 0] - mid) < dx]
         if len(strip):
             xs.append(mid)
-            ys.append(reach_of(strip[:, 1], dx) + 0.5 * dx)
+            ys.append(rp.contiguous_reach(strip[:, 1], dx) + 0.5 * dx)
     return xs, ys
-
-
-def reach_of(values, dx):
-    """End of the contiguous band of sorted values (a gap wider than 2 dx ends it)."""
-    values = sorted(values)
-    reach = values[0]
-    for v in values[1:]:
-        if v - reach > 2.0 * dx:
-            break
-        reach = v
-    return reach
 
 
 def wall_profile(png, times, foam_dirs, sph_run, width=0.06):
@@ -475,14 +463,8 @@ def sph_front_snapshots(d, dx):
             p = g["position"][:][g["kind"][:] == 0]
             if not len(p):
                 continue
-            v = np.sort(p[p[:, 1] < p[:, 1].min() + 1.5 * dx, 0])
-            reach = v[0]
-            for x in v[1:]:
-                if x - reach > 2 * dx:
-                    break
-                reach = x
             ts.append(float(g.attrs["time"]))
-            xs.append(reach + 0.5 * dx)
+            xs.append(rp.contiguous_reach(p[p[:, 1] < p[:, 1].min() + 1.5 * dx, 0], dx) + 0.5 * dx)
     return ts, xs
 
 
