@@ -313,6 +313,8 @@ def foam_depth_near_wall(out, t, width):
     centres, _ = read_internal(f"{out}/0/C")
     volumes, _ = read_internal(f"{out}/0/V")
     alpha, uniform = read_internal(f"{out}/{t:g}/alpha.water")
+    if alpha is None:
+        alpha = [float(uniform)] * len(centres)
     with open(f"{out}/case.json") as f:
         geo = json.load(f)["geometry"]
     columns = {}
@@ -362,7 +364,7 @@ def wall_profile(png, times, foam_dirs, sph_run, width=0.06):
                     label=f"interFoam, {meta['walls']} walls, h = {1000 * meta['h']:.2f} mm")
         if sph_run:
             xs, ys = sph_depth_near_wall(sph_run, t, width)
-            ax.plot(1000 * np.asarray(xs), ys, "^:", ms=3, color="C3", label="isphbs (top particle + dx/2 per dx strip)")
+            ax.plot(1000 * np.asarray(xs), ys, "^:", ms=3, color="C3", label="isphbs (top particle + dx/2, 2 dx strips every dx)")
         ax.set_title(f"t = {t:g} s", fontsize=9)
         ax.set_xlabel("distance from the left wall (mm)")
         ax.grid(alpha=0.3)
