@@ -248,37 +248,44 @@ def read_internal(path):
     return vals, None
 
 
-def foam_crossing(out, along):
+def read_alpha(out, time_dir, cells):
+    """alpha.water of one written time, a value per cell (a uniform field expanded)."""
+    alpha, uniform = read_internal(f"{out}/{time_dir}/alpha.water")
+    return alpha if alpha is not None else [float(uniform)] * cells
+
+
+def foam_crossings(out, alongs):
     """alpha.water = 0.5 crossing(t) along the first line of cell centres next to a wall,
     walking from that wall over the contiguous water (linear between centres): along = 0,
     the bottom row (the front x); along = 1, the column of cells at the left wall (the
-    column height y). A list of (t, crossing)."""
-    across = 1 - along
+    column height y). One list of (t, crossing) per entry of `alongs`; each written field
+    is read once for all of them."""
     centres, _ = read_internal(f"{out}/0/C")
-    low = min(c[across] for c in centres)
-    line = sorted((c[along], k) for k, c in enumerate(centres) if c[across] < low + 1e-9)
+    lines = []
+    for along in alongs:
+        low = min(c[1 - along] for c in centres)
+        lines.append(sorted((c[along], k) for k, c in enumerate(centres) if c[1 - along] < low + 1e-9))
     times = sorted((float(d), d) for d in os.listdir(out)
                    if os.path.isfile(f"{out}/{d}/alpha.water") and d.replace(".", "").replace("e-", "").isdigit())
-    rows = []
+    rows = [[] for _ in alongs]
     for t, d in times:
-        alpha, uniform = read_internal(f"{out}/{d}/alpha.water")
-        if alpha is None:
-            alpha = [float(uniform)] * len(centres)
-        x = float("nan")
-        prev = None
-        for xc, k in line:
-            a = alpha[k]
-            if a < 0.5:
-                x = xc if prev is None else prev[0] + (prev[1] - 0.5) / (prev[1] - a) * (xc - prev[0])
-                break
-            prev = (xc, a)
-        rows.append((t, x))
+        alpha = read_alpha(out, d, len(centres))
+        for line, out_rows in zip(lines, rows):
+            x = float("nan")
+            prev = None
+            for xc, k in line:
+                a = alpha[k]
+                if a < 0.5:
+                    x = xc if prev is None else prev[0] + (prev[1] - 0.5) / (prev[1] - a) * (xc - prev[0])
+                    break
+                prev = (xc, a)
+            out_rows.append((t, x))
     return rows
 
 
 def write_crossing(out, csv_path, along, name):
     with open(csv_path, "w") as f:
-        f.write(f"time,{name}\n" + "".join(f"{t:.6g},{x:.6g}\n" for t, x in foam_crossing(out, along)))
+        f.write(f"time,{name}\n" + "".join(f"{t:.6g},{x:.6g}\n" for t, x in foam_crossings(out, (along,))[0]))
 
 
 def foam_reference(out, csv_path):
@@ -288,8 +295,8 @@ def foam_reference(out, csv_path):
     with open(f"{out}/case.json") as f:
         meta = json.load(f)
     geo = meta["geometry"]
-    front = dict(foam_crossing(out, 0))
-    column = foam_crossing(out, 1)
+    front, column = foam_crossings(out, (0, 1))
+    front = dict(front)
     a = geo["col_x"] - geo["x0"]
     with open(csv_path, "w") as f:
         f.write(f"# 2D dam break computed with OpenFOAM v1912 interFoam (Debian package) by side_by_side.py foam-case:\n"
@@ -312,9 +319,7 @@ def foam_depth_near_wall(out, t, width):
     the left wall at time t: (x of the column centres, depths)."""
     centres, _ = read_internal(f"{out}/0/C")
     volumes, _ = read_internal(f"{out}/0/V")
-    alpha, uniform = read_internal(f"{out}/{t:g}/alpha.water")
-    if alpha is None:
-        alpha = [float(uniform)] * len(centres)
+    alpha = read_alpha(out, f"{t:g}", len(centres))
     with open(f"{out}/case.json") as f:
         geo = json.load(f)["geometry"]
     columns = {}
