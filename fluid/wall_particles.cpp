@@ -40,7 +40,11 @@ class PointHash {
 /// vertex gets symmetric dummies (a circle's added mass then has no cross terms, which the
 /// columns below, merged in walking order, left at 7 % on a circle's smaller wall line), and a
 /// box whose sides are whole spacings gets the lattice. The rings stop where the outline
-/// has no room for the next.
+/// has no room for the next. Where a part of the outline is thinner than the rings reach (a
+/// deck over a slot of water between two hulls), a ring crosses the wall line of the
+/// opposite face and runs on outside the outline, into the water; a ring particle is
+/// therefore kept only if it stands at least (layer − ½) dx behind every part of the wall
+/// line, the reach the surface layout's dummies are held to as well.
 void add_dummy_rings(ParticleSet& ps, std::span<const Vec2> line, const WallSpec& wall, double dx, int layers) {
   for (int layer = 1; layer <= layers; ++layer) {
     std::vector<Vec2> ring;
@@ -59,7 +63,9 @@ void add_dummy_rings(ParticleSet& ps, std::span<const Vec2> line, const WallSpec
       const double s = perimeter * j / count;
       while (seg + 1 < n && at[seg + 1] <= s) ++seg;
       const double f = (s - at[seg]) / (at[seg + 1] - at[seg]);
-      const std::size_t id = ps.add(wall.dummy_kind, ring[seg] + f * (ring[(seg + 1) % n] - ring[seg]));
+      const Vec2 c = ring[seg] + f * (ring[(seg + 1) % n] - ring[seg]);
+      if (signed_distance(c, line, true) > -(layer - 0.5) * dx) continue;
+      const std::size_t id = ps.add(wall.dummy_kind, c);
       ps.body[id] = wall.body;
     }
   }

@@ -126,6 +126,40 @@ TEST(WallLayout, BehindTheSurfaceABodyFeelsTheBuoyancyOfItsOutline) {
   }
 }
 
+TEST(WallLayout, BehindTheSurfaceADeckThinnerThanTheDummyRingsKeepsThemInsideTheOutline) {
+  // The single body of cases/locked_pontoons: two hulls joined by a deck 0.04 m = 2 dx
+  // thick over a slot of water. The dummy rings (eq. 15c) reach `layers` spacings behind
+  // the wall line; across the deck they meet the wall line of the opposite face and, before
+  // the rings were held to their own depth, ran on outside the outline: 35 dummies stood
+  // above the deck and in the slot, 3–5 cm above its water, and the run with the
+  // moving-body settings blew up at 0.49 s. Every dummy must stand inside the outline,
+  // at least dx/2 behind every part of the wall line, and no closer than dx/2 to a wall
+  // particle (a coincident pair makes a singular SFDI row).
+  BodyShape catamaran;
+  catamaran.type = BodyShape::Type::polygon;
+  catamaran.polygon = {{-0.2, -0.1}, {-0.05, -0.1}, {-0.05, 0.06}, {0.05, 0.06},
+                       {0.05, -0.1},  {0.2, -0.1},   {0.2, 0.1},   {-0.2, 0.1}};
+  const double behind = 0.5 * kDx;
+  const std::vector<Vec2> outline = body_outline(catamaran, kDx, behind);
+  // Walked clockwise the fluid is on the left, where signed_distance is positive.
+  const std::vector<Vec2> clockwise(outline.rbegin(), outline.rend());
+  const std::vector<Vec2> wall_line = offset_behind(clockwise, true, behind);
+  ParticleSet ps;
+  BodyKinematics pose;
+  pose.position = Vec2(0.5, 0.5);
+  const int layers = dummy_layers_for(parameters().kernel.support(), kDx);
+  add_body_particles(ps, outline, pose, 0, kDx, layers, behind);
+  std::vector<Vec2> walls, dummies;
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    (ps.kind[i] == Kind::body_wall ? walls : dummies).push_back(ps.position[i] - pose.position);
+  ASSERT_GT(dummies.size(), 60u) << "the hulls below the deck have room for their rings";
+  for (const Vec2& d : dummies) {
+    EXPECT_LT(signed_distance(d, clockwise, true), -behind) << "dummy at " << d.transpose() << " outside the outline";
+    EXPECT_LE(signed_distance(d, wall_line, true), -0.5 * kDx + 1e-12) << "dummy at " << d.transpose();
+    for (const Vec2& w : walls) EXPECT_GT((d - w).norm(), 0.5 * kDx) << "dummy at " << d.transpose();
+  }
+}
+
 TEST(WallLayout, ABodyThinnerThanOneSpacingCannotHaveItsWallBehindTheSurface) {
   const std::vector<Vec2> plate{{-0.2, -0.004}, {0.2, -0.004}, {0.2, 0.004}, {-0.2, 0.004}};
   EXPECT_THROW(offset_behind(std::vector<Vec2>(plate.rbegin(), plate.rend()), true, 0.5 * kDx), std::invalid_argument);
