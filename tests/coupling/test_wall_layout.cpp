@@ -130,7 +130,7 @@ TEST(WallLayout, BehindTheSurfaceADeckThinnerThanTheDummyRingsKeepsThemInsideThe
   // The single body of cases/locked_pontoons: two hulls joined by a deck 0.04 m = 2 dx
   // thick over a slot of water. The dummy rings (eq. 15c) reach `layers` spacings behind
   // the wall line; across the deck they meet the wall line of the opposite face and, before
-  // the rings were held to their own depth, ran on outside the outline: 35 dummies stood
+  // the rings were held to their own depth, ran on outside the outline: 40 dummies stood
   // above the deck and in the slot, 3–5 cm above its water, and the run with the
   // moving-body settings blew up at 0.49 s. Every dummy must stand inside the outline,
   // at least dx/2 behind every part of the wall line, and no closer than dx/2 to a wall
