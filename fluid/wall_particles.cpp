@@ -45,8 +45,8 @@ class PointHash {
 /// opposite face and runs on outside the outline, into the water; a ring particle is
 /// therefore kept only if it stands at least (layer − ½) dx behind every part of the wall
 /// line: its own depth less half a spacing, so that the rings of two faces stop about where
-/// they meet instead of running through each other (the surface layout's columns need only
-/// dx/2, since they do not run on past their own segment's reach).
+/// they meet instead of running through each other (the surface layout's columns, held to
+/// dx/2, merge or drop the candidates that come closer than dx/2 to one another instead).
 void add_dummy_rings(ParticleSet& ps, std::span<const Vec2> line, const WallSpec& wall, double dx, int layers) {
   for (int layer = 1; layer <= layers; ++layer) {
     std::vector<Vec2> ring;
