@@ -42,6 +42,7 @@ struct FluidBlock {
 struct FluidConfig {
   double density = 1000.0;
   double viscosity = 1.0e-6;  ///< kinematic, m²/s
+  std::optional<double> body_viscosity;  ///< fluid–body pairs (method.md 13b); absent: viscosity
   Vec2 gravity{0.0, -9.81};
   double dx = 0.0;            ///< required
   std::optional<double> still_water_level;

@@ -84,6 +84,10 @@ MapSpec fluid_keys() {
   return {{
       field("density", &F::density, "kg/m^3", "rest density rho0").range(positive),
       field("viscosity", &F::viscosity, "m^2/s", "kinematic viscosity nu").range(non_negative),
+      field("body_viscosity", &F::body_viscosity, "m^2/s",
+            "nu between the fluid and the bodies' wall particles, and in the bodies' viscous load (method 13b); "
+            "absent: viscosity")
+          .range(non_negative),
       field("gravity", &F::gravity, "m/s^2", "gravitational acceleration"),
       field("dx", &F::dx, "m", "initial particle spacing").required().range(positive),
       field("still_water_level", &F::still_water_level, "m",

@@ -232,6 +232,7 @@ FluidParameters fluid_parameters(const CaseConfig& c) {
   FluidParameters p;
   p.density = c.fluid.density;
   p.viscosity = c.fluid.viscosity;
+  p.body_viscosity = c.fluid.body_viscosity.value_or(c.fluid.viscosity);
   p.gravity = c.fluid.gravity;
   p.dx = c.fluid.dx;
   p.kernel = Kernel::from_name(c.fluid.kernel, c.fluid.h_over_dx * c.fluid.dx);
@@ -541,6 +542,9 @@ Scene build_scene(const LoadedCase& loaded) {
   said.push_back(format_count("wall", ps.count(Kind::wall) + ps.count(Kind::body_wall)) + " and " +
                  format_count("dummy particles", ps.count(Kind::dummy) + ps.count(Kind::body_dummy)));
   said.push_back(std::string("viscous term: ") + (c.fluid.viscosity > 0.0 ? "on" : "off (viscosity = 0)"));
+  if (c.fluid.body_viscosity)
+    said.push_back("viscosity between the fluid and the bodies: " + std::to_string(*c.fluid.body_viscosity) +
+                   " m^2/s (fluid.body_viscosity; elsewhere " + std::to_string(c.fluid.viscosity) + " m^2/s)");
   said.push_back(std::string("particle shifting: ") + (c.fluid.shifting > 0.0 ? "on" : "off"));
   // The solver the run uses (PressureSolver::effective), and what the case wrote when it differs.
   const PressureSolverSettings& solver = scene.fluid.solver;

@@ -17,6 +17,10 @@ struct PressureSolverSettings {
 struct FluidParameters {
   double density = 1000.0;   ///< ρ, kg/m³
   double viscosity = 0.0;    ///< ν, m²/s
+  /// ν_b of the fluid–body pairs, eq. (13b): the viscous force between a fluid particle and
+  /// a body's wall and dummy particles, and the viscous traction of the body load (21).
+  /// Equal to `viscosity` unless the case sets `fluid.body_viscosity`.
+  double body_viscosity = 0.0;
   Vec2 gravity{0.0, -9.81};
   double dx = 0.01;          ///< initial spacing; particle volume V = dx²
   Kernel kernel{Kernel::Type::wendland_c2, 0.013};

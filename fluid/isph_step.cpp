@@ -101,7 +101,8 @@ void fluid_moments(std::size_t i, std::span<const Vec2> x, std::span<const int> 
 IsphStep::IsphStep(FluidParameters params)
     : params_(std::move(params)),
       solver_(PressureSolver::create(params_.solver)),
-      sigma0_(params_.lattice_kernel_sum()) {}
+      sigma0_(params_.lattice_kernel_sum()),
+      viscous_scale_(1.0 / params_.laplacian_scale()) {}
 
 void IsphStep::search_neighbours(const ParticleSet& ps) {
   const auto t0 = Clock::now();
@@ -115,17 +116,26 @@ void IsphStep::predict(const ParticleSet& ps, double dt) {
   x_star_.resize(n);
   u_star_.resize(n);
   const Vec2 g = params_.gravity;
-  const bool viscous = params_.viscosity > 0.0;
+  const bool viscous = params_.viscosity > 0.0 || params_.body_viscosity > 0.0;
+  const bool body_pairs_apart = params_.body_viscosity != params_.viscosity;
   const std::span<const Vec2> x = ps.position;
+  const auto velocity = [&](std::size_t j) { return ps.velocity[j]; };
+  const auto of_body = [&](std::size_t j) { return ps.kind[j] == Kind::body_wall || ps.kind[j] == Kind::body_dummy; };
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (is_fluid(ps.kind[i])) {
-      // Eqs. (1)–(2): u* = uⁿ + (g + ν∇²u)Δt, r* = rⁿ + u*Δt.
+      // Eqs. (1)–(2): u* = uⁿ + (g + ν∇²u)Δt, r* = rⁿ + u*Δt; the pairs with a body's
+      // particles take ν_b when the case sets it apart (13b). The Morris sum carries the
+      // lattice factor c₀ of the PPE's Laplacian (9b): without 1/c₀ the fluid's viscosity
+      // is 0.963 ν.
       Vec2 a = g;
-      if (viscous)
+      if (viscous && body_pairs_apart)
+        a += viscous_acceleration(i, x, neighbours_.of(i), params_.kernel, params_.volume(), params_.eta2(),
+                                  viscous_scale_ * params_.viscosity, viscous_scale_ * params_.body_viscosity,
+                                  of_body, velocity);
+      else if (viscous)
         a += viscous_acceleration(i, x, neighbours_.of(i), params_.kernel, params_.volume(),
-                                  params_.eta2(), params_.viscosity,
-                                  [&](std::size_t j) { return ps.velocity[j]; });
+                                  params_.eta2(), viscous_scale_ * params_.viscosity, velocity);
       u_star_[i] = ps.velocity[i] + a * dt;
       x_star_[i] = x[i] + u_star_[i] * dt;
     } else {
@@ -486,8 +496,8 @@ void IsphStep::shift(ParticleSet& ps, double dt) {
 
 void IsphStep::body_wall_traction(const ParticleSet& ps, std::vector<Vec2>& traction) const {
   traction.assign(ps.size(), Vec2::Zero());
-  if (params_.viscosity <= 0.0) return;
-  const double mu = params_.density * params_.viscosity;
+  if (params_.body_viscosity <= 0.0) return;
+  const double mu = params_.density * params_.body_viscosity;  // the body's own ν_b, eq. (13b)
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < ps.size(); ++i)
     if (ps.kind[i] == Kind::body_wall) traction[i] = wall_viscous_traction(i, ps, neighbours_.of(i), params_.kernel, mu);

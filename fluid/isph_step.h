@@ -113,6 +113,7 @@ class IsphStep {
   NeighbourList neighbours_;
   PhaseTimes times_;
   double sigma0_ = 0.0;
+  double viscous_scale_ = 1.0;  ///< 1/c₀ of eq. (9b), applied to the viscous sums (13) as to the PPE's
   double dt_ = 0.0;  ///< of the step begun
   // Work arrays kept across steps so the hot loop does not allocate.
   std::vector<Vec2> x_star_, u_star_, surface_normal_, grad_c_, wall_gradient_, matter_centre_, surface_view_;

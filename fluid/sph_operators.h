@@ -181,4 +181,19 @@ Vec2 viscous_acceleration(std::size_t i, std::span<const Vec2> x, std::span<cons
   return nu * a;
 }
 
+/// Eq. (13b): the same with the pairs for which `apart(j)` holds (a body's particles) at
+/// their own viscosity ν_b, the others at ν.
+template <class Apart, class Velocity>
+Vec2 viscous_acceleration(std::size_t i, std::span<const Vec2> x, std::span<const int> nbrs,
+                          const Kernel& kernel, double volume, double eta2, double nu, double nu_apart,
+                          Apart&& apart, Velocity&& u) {
+  Vec2 a = Vec2::Zero(), a_apart = Vec2::Zero();
+  const Vec2 ui = u(i);
+  for (int j : nbrs) {
+    const auto js = static_cast<std::size_t>(j);
+    (apart(js) ? a_apart : a) += laplacian_weight(x[i] - x[js], kernel, volume, eta2) * (ui - u(js));
+  }
+  return nu * a + nu_apart * a_apart;
+}
+
 }  // namespace isphbs

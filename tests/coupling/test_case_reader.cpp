@@ -7,6 +7,7 @@
 
 #include "coupling/case_reader.h"
 #include "coupling/case_schema.h"
+#include "coupling/scene.h"
 #include "tests/coupling/case_test_support.h"
 
 namespace isphbs {
@@ -325,6 +326,17 @@ TEST(CaseRanges, SmoothingLengthRatioOutsideOneToThreeIsRefused) {
 }
 TEST(CaseRanges, NegativeViscosityIsRefused) {
   EXPECT_TRUE(refused(kMinimal + "  viscosity: -1e-6\n", "fluid.viscosity", 7, "must be >= 0"));
+}
+TEST(CaseReader, BodyViscosityDefaultsToTheFluidViscosity) {
+  // method.md eq. (13b): absent, the fluid–body pairs take `viscosity`; set, their own.
+  const std::string nu = "  viscosity: 3.0e-4\n";
+  EXPECT_DOUBLE_EQ(fluid_parameters(load_case_from_string(kMinimal + nu, "case.yaml", {}).config).body_viscosity, 3.0e-4);
+  const LoadedCase apart = load_case_from_string(kMinimal + nu + "  body_viscosity: 1.0e-6\n", "case.yaml", {});
+  EXPECT_DOUBLE_EQ(fluid_parameters(apart.config).body_viscosity, 1.0e-6);
+  EXPECT_DOUBLE_EQ(fluid_parameters(apart.config).viscosity, 3.0e-4);
+}
+TEST(CaseRanges, NegativeBodyViscosityIsRefused) {
+  EXPECT_TRUE(refused(kMinimal + "  body_viscosity: -1e-6\n", "fluid.body_viscosity", 7, "must be >= 0"));
 }
 TEST(CaseRanges, SolverWithZeroIterationsIsRefused) {
   EXPECT_TRUE(refused(kMinimal + "  solver: {max_iterations: 0}\n", "fluid.solver.max_iterations",
