@@ -39,3 +39,7 @@ output:
 # half-range -2.6 %, roll -14.3 %, drift +0.144 m per period (experiment +0.118). At dx = 0.02
 # the result depends on the step sequence (-15.1 % / +27.2 % with this output interval,
 # -6.8 % / -17.6 % with 0.1 s); at 0.04 the run blows up at 8.65 s.
+# Session 17 (docs/validation.md, "what damps the roll"): at dx = 0.01 the hull's friction
+# from the numerical viscosity holds the roll down; --set fluid.body_viscosity=1e-6 gives
+# +14.4 % over the two periods from 4.01 s (-3.7 % as shipped). At dx = 0.005 it does not
+# restore the roll, which stays about 35 % low.
