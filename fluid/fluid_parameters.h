@@ -19,7 +19,8 @@ struct FluidParameters {
   double viscosity = 0.0;    ///< ν, m²/s
   /// ν_b of the fluid–body pairs, eq. (13b): the viscous force between a fluid particle and
   /// a body's wall and dummy particles, and the viscous traction of the body load (21).
-  /// Equal to `viscosity` unless the case sets `fluid.body_viscosity`.
+  /// fluid_parameters() sets it to `viscosity` unless the case sets `fluid.body_viscosity`;
+  /// code that fills these parameters by hand must set both (0 here: inviscid at bodies).
   double body_viscosity = 0.0;
   Vec2 gravity{0.0, -9.81};
   double dx = 0.01;          ///< initial spacing; particle volume V = dx²
