@@ -542,9 +542,12 @@ Scene build_scene(const LoadedCase& loaded) {
   said.push_back(format_count("wall", ps.count(Kind::wall) + ps.count(Kind::body_wall)) + " and " +
                  format_count("dummy particles", ps.count(Kind::dummy) + ps.count(Kind::body_dummy)));
   said.push_back(std::string("viscous term: ") + (c.fluid.viscosity > 0.0 ? "on" : "off (viscosity = 0)"));
-  if (c.fluid.body_viscosity)
-    said.push_back("viscosity between the fluid and the bodies: " + std::to_string(*c.fluid.body_viscosity) +
-                   " m^2/s (fluid.body_viscosity; elsewhere " + std::to_string(c.fluid.viscosity) + " m^2/s)");
+  if (c.fluid.body_viscosity) {
+    std::ostringstream s;  // %g, not std::to_string: water's 1e-6 and below stay readable
+    s << "viscosity between the fluid and the bodies: " << *c.fluid.body_viscosity
+      << " m^2/s (fluid.body_viscosity; elsewhere " << c.fluid.viscosity << " m^2/s)";
+    said.push_back(s.str());
+  }
   said.push_back(std::string("particle shifting: ") + (c.fluid.shifting > 0.0 ? "on" : "off"));
   // The solver the run uses (PressureSolver::effective), and what the case wrote when it differs.
   const PressureSolverSettings& solver = scene.fluid.solver;

@@ -120,7 +120,7 @@ void IsphStep::predict(const ParticleSet& ps, double dt) {
   const bool body_pairs_apart = params_.body_viscosity != params_.viscosity;
   const std::span<const Vec2> x = ps.position;
   const auto velocity = [&](std::size_t j) { return ps.velocity[j]; };
-  const auto of_body = [&](std::size_t j) { return ps.kind[j] == Kind::body_wall || ps.kind[j] == Kind::body_dummy; };
+  const auto of_body = [&](std::size_t j) { return is_body(ps.kind[j]); };
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (is_fluid(ps.kind[i])) {

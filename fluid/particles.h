@@ -15,6 +15,8 @@ enum class Kind : std::uint8_t { fluid = 0, wall = 1, dummy = 2, body_wall = 3, 
 inline bool is_wall(Kind k) { return k == Kind::wall || k == Kind::body_wall; }
 inline bool is_dummy(Kind k) { return k == Kind::dummy || k == Kind::body_dummy; }
 inline bool is_fluid(Kind k) { return k == Kind::fluid; }
+/// A body's own particles (wall and dummy), the pairs of eq. (13b).
+inline bool is_body(Kind k) { return k == Kind::body_wall || k == Kind::body_dummy; }
 /// Wall particles carry PPE unknowns (Neumann rows); dummies do not (method.md §4).
 inline bool is_solid(Kind k) { return !is_fluid(k); }
 

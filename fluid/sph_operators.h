@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Eigenvalues>
@@ -167,22 +168,8 @@ inline double laplacian_weight(const Vec2& rij, const Kernel& kernel, double vol
   return laplacian_weight_from(r2, r, kernel.derivative(r), volume, eta2);
 }
 
-/// Morris et al. (1997) viscous acceleration ν∇²uᵢ = Σⱼ aᵢⱼ (uᵢ − uⱼ) ν, eq. (13).
-template <class Velocity>
-Vec2 viscous_acceleration(std::size_t i, std::span<const Vec2> x, std::span<const int> nbrs,
-                          const Kernel& kernel, double volume, double eta2, double nu,
-                          Velocity&& u) {
-  Vec2 a = Vec2::Zero();
-  const Vec2 ui = u(i);
-  for (int j : nbrs) {
-    const auto js = static_cast<std::size_t>(j);
-    a += laplacian_weight(x[i] - x[js], kernel, volume, eta2) * (ui - u(js));
-  }
-  return nu * a;
-}
-
-/// Eq. (13b): the same with the pairs for which `apart(j)` holds (a body's particles) at
-/// their own viscosity ν_b, the others at ν.
+/// Eq. (13b): Morris et al. (1997) viscous acceleration ν∇²uᵢ = Σⱼ aᵢⱼ (uᵢ − uⱼ) νⱼ, the pairs
+/// for which `apart(j)` holds (a body's particles) at their own viscosity ν_b, the others at ν.
 template <class Apart, class Velocity>
 Vec2 viscous_acceleration(std::size_t i, std::span<const Vec2> x, std::span<const int> nbrs,
                           const Kernel& kernel, double volume, double eta2, double nu, double nu_apart,
@@ -194,6 +181,15 @@ Vec2 viscous_acceleration(std::size_t i, std::span<const Vec2> x, std::span<cons
     (apart(js) ? a_apart : a) += laplacian_weight(x[i] - x[js], kernel, volume, eta2) * (ui - u(js));
   }
   return nu * a + nu_apart * a_apart;
+}
+
+/// Eq. (13): one viscosity for every pair. No pair is set apart, so a_apart stays exactly
+/// zero and the result is ν Σⱼ aᵢⱼ (uᵢ − uⱼ) bit for bit.
+template <class Velocity>
+Vec2 viscous_acceleration(std::size_t i, std::span<const Vec2> x, std::span<const int> nbrs,
+                          const Kernel& kernel, double volume, double eta2, double nu, Velocity&& u) {
+  return viscous_acceleration(i, x, nbrs, kernel, volume, eta2, nu, 0.0, [](std::size_t) { return false; },
+                              std::forward<Velocity>(u));
 }
 
 }  // namespace isphbs

@@ -21,7 +21,13 @@ constexpr double kDx = 0.01;
 /// moving through the fluid. The fluid–fluid pairs of a uniform stream cancel exactly
 /// (uᵢ − uⱼ = 0), so all that is left of ν∇²u is what the body's particles exert.
 struct StreamOverABodyPlate {
-  Kernel kernel{Kernel::Type::wendland_c2, 1.3 * kDx};
+  FluidParameters p = [] {
+    FluidParameters q;
+    q.dx = kDx;
+    q.kernel = Kernel{Kernel::Type::wendland_c2, 1.3 * kDx};
+    return q;
+  }();
+  const Kernel& kernel = p.kernel;
   ParticleSet ps;
   NeighbourList nl;
   Vec2 stream{0.2, 0.0};
@@ -36,18 +42,18 @@ struct StreamOverABodyPlate {
     for (std::size_t i = 0; i < ps.size(); ++i) ps.velocity[i] = is_fluid(ps.kind[i]) ? stream : Vec2::Zero();
     nl = brute_force_neighbours(ps.position, kernel.support());
   }
-  bool of_body(std::size_t j) const { return ps.kind[j] == Kind::body_wall || ps.kind[j] == Kind::body_dummy; }
+  bool of_body(std::size_t j) const { return is_body(ps.kind[j]); }
   /// Fluid particles whose support holds no edge of the fluid block (|x| and y − h small).
   bool interior(std::size_t i) const {
     return is_fluid(ps.kind[i]) && std::abs(ps.position[i].x()) < 0.05 && ps.position[i].y() < 0.05;
   }
   Vec2 split(std::size_t i, double nu, double nu_body) const {
-    return viscous_acceleration(i, ps.position, nl.of(i), kernel, kDx * kDx, 0.01 * kernel.h() * kernel.h(), nu,
-                                nu_body, [&](std::size_t j) { return of_body(j); },
+    return viscous_acceleration(i, ps.position, nl.of(i), kernel, p.volume(), p.eta2(), nu, nu_body,
+                                [&](std::size_t j) { return of_body(j); },
                                 [&](std::size_t j) { return ps.velocity[j]; });
   }
   Vec2 single(std::size_t i, double nu) const {
-    return viscous_acceleration(i, ps.position, nl.of(i), kernel, kDx * kDx, 0.01 * kernel.h() * kernel.h(), nu,
+    return viscous_acceleration(i, ps.position, nl.of(i), kernel, p.volume(), p.eta2(), nu,
                                 [&](std::size_t j) { return ps.velocity[j]; });
   }
 };
