@@ -6,26 +6,28 @@ description: >
   0.10 m wide gap of water between them (5 particle spacings), joined by a `lock` at deck
   level; the pair is released at rest with its centre of mass 0.015 m above the
   still-water level and heeled 0.1 rad, in the 1.5 m x 0.4 m tank of the heave and roll
-  decays, all motions free, for 0.8 s (3/4 of a heave and of a roll period). Its twin cases/locked_pontoons/single_body.yaml is one rigid
-  body of the same outline - the two hulls joined by a deck above the water - with the
-  pair's mass (30 kg/m) and inertia about the centre of mass
-  (2 [15 (0.15^2 + 0.2^2)/12 + 15 x 0.125^2] = 0.625 kg m^2/m), released the same way.
-  Hydrostatics: heave stiffness rho g 0.3 = 2943 N/m/m, GM = KB + BM - KG =
-  0.05 + 0.175 - 0.10 = 0.125 m; without added mass the heave period is 0.63 s and the
-  roll period 0.82 s. Compared in tests/regression/test_moorings_joints.cpp: heave of
-  the pair's centre of mass and its roll within 10 % of the single body's motion range.
-  Why a gap of water and not two touching boxes: touching hulls put the wall particles of
-  both on the same face (coincident particles), and a slot narrower than a particle
-  spacing stays dry, is open to the water below and leaves its opening unresolved (tried:
-  a 0.01 m slot lost 3 % of the buoyancy and gave pressure spikes under the slot after
-  0.9 s). Why 0.8 s: from about 0.8 s on, both this pair and the single body develop
-  spurious fluid velocities beside the hulls' bottom corners (up to 1-2 m/s by 1 s, the
-  hull free-surface defect of docs/validation.md); the single body's run then stops at
-  t = 1.10 s with a blow-up, the pair's rolls to 0.25 rad. Until then the two agree to
-  2e-5 m and 1.4e-4 rad; after it they part (docs/validation.md).
-time: {end: 0.8, output_interval: 0.02}
+  decays, all motions free, for 4 s (about six heave and five roll periods). Its twin
+  cases/locked_pontoons/single_body.yaml is one rigid body of the same outline - the two
+  hulls joined by a deck above the water - with the pair's mass (30 kg/m) and inertia
+  about the centre of mass (2 [15 (0.15^2 + 0.2^2)/12 + 15 x 0.125^2] = 0.625 kg m^2/m),
+  released the same way. Hydrostatics: heave stiffness rho g 0.3 = 2943 N/m/m, GM = KB +
+  BM - KG = 0.05 + 0.175 - 0.10 = 0.125 m; without added mass the heave period is 0.63 s
+  and the roll period 0.82 s. Compared in tests/regression/test_moorings_joints.cpp: heave
+  of the pair's centre of mass and its roll within 10 % of the single body's motion range.
+  The fluid settings are those of the bodies in waves (wall particles behind the hull
+  surface, density relaxation, the flumes' numerical viscosity): with the default surface
+  layout both runs broke down beside the hulls' bottom corners after 0.8 s
+  (docs/validation.md). Why a gap of water and not two touching boxes: touching hulls put
+  the wall particles of both on the same face (coincident particles), and a slot narrower
+  than a particle spacing stays dry, is open to the water below and leaves its opening
+  unresolved (tried: a 0.01 m slot lost 3 % of the buoyancy and gave pressure spikes
+  under the slot after 0.9 s).
+time: {end: 4.0, output_interval: 0.02}
 fluid:
   dx: 0.02
+  viscosity: 3.0e-4
+  wall_layout: behind
+  density_relaxation: 0.01
   blocks:
     - box: {min: [0.0, 0.0], max: [1.5, 0.4]}
 walls:

@@ -5,11 +5,14 @@ description: >
   of water between them, joined by a deck 0.04 m thick whose underside is 0.06 m above the
   water line (dry throughout), with the pair's mass 30 kg/m and inertia 0.625 kg m^2/m
   about the centre of mass, released at rest at (0.75, 0.415) heeled 0.1 rad in the same
-  tank, all motions free, for 0.8 s (see locked_pontoons.yaml for why). The reference of the locked pair
-  (tests/regression/test_moorings_joints.cpp).
-time: {end: 0.8, output_interval: 0.02}
+  tank with the same fluid settings, all motions free, for 4 s. The reference of the
+  locked pair (tests/regression/test_moorings_joints.cpp).
+time: {end: 4.0, output_interval: 0.02}
 fluid:
   dx: 0.02
+  viscosity: 3.0e-4
+  wall_layout: behind
+  density_relaxation: 0.01
   blocks:
     - box: {min: [0.0, 0.0], max: [1.5, 0.4]}
 walls:

@@ -193,13 +193,17 @@ TEST(LockedPontoons, MoveLikeTheSingleBodyTheyForm) {
   // Issue #4: "Two pontoons with a locked hinge move like the single box they form (heave
   // and roll within 10 % of the motion range)." cases/locked_pontoons: the pair, and the
   // single rigid body of the same outline (the two hulls joined by a dry deck), mass and
-  // inertia, both released 0.015 m high and heeled 0.1 rad. The hulls stand 0.10 m apart
-  // with water between them, since touching hulls cannot be represented by wall particles;
-  // the runs end at 0.8 s, before the fluid beside the hulls' corners breaks down (both
-  // case files say why). Heave of the pair is its centre of mass (the pontoons' mean, equal
-  // masses), roll the pontoons' mean angle; the lock must also hold them together (relative
-  // angle below 1e-3 rad, centres 0.25 m apart to 1e-4 m). The motion range is max − min
-  // of the single body's own heave and roll over the run. Measured: 0.12 % and 0.08 %.
+  // inertia, both released 0.015 m high and heeled 0.1 rad and followed for 4 s with the
+  // moving-body fluid settings. The hulls stand 0.10 m apart with water between them, since
+  // touching hulls cannot be represented by wall particles (the case file says why). Heave
+  // of the pair is its centre of mass (the pontoons' mean, equal masses), roll the
+  // pontoons' mean angle; the lock must also hold them together (relative angle below
+  // 1e-3 rad, centres 0.25 m apart to 1e-4 m). The motion range is max − min of the single
+  // body's own heave and roll over the run. Measured: 7.1 % and 2.6 %. The 10 % bound is
+  // the issue's; the margin is not the lock's error but the fluid's: the single body run
+  // twice with different output intervals (a different step sequence) parts from itself by
+  // 9.6 % in heave and 2.9 % in roll over the same 4 s (docs/validation.md), while the lock
+  // holds the hulls together to 1e-8.
   const json pair = run_case("cases/locked_pontoons/locked_pontoons.yaml", "locked_pontoons", "--threads 1");
   const json single = run_case("cases/locked_pontoons/single_body.yaml", "single_body", "--threads 1");
   ASSERT_FALSE(pair.is_discarded());
