@@ -358,8 +358,15 @@ Scene build_scene(const LoadedCase& loaded) {
     body.initial.angular_velocity = bc.angular_velocity;
     const auto world_outline = place_outline(body.outline, bc.position, bc.angle);
     for (const Vec2& v : world_outline) {
-      if (!c.walls.empty() && wall_distance(v) < 0.5 * dx)
-        throw loaded.error_at(key + ".position", "body '" + bc.name + "' lies outside the tank or within dx/2 of a wall");
+      if (const double d = c.walls.empty() ? 1e300 : wall_distance(v); d < 0.5 * dx) {
+        std::string why = "body '" + bc.name + "' lies outside the tank or within dx/2 of a wall: its outline at " +
+                          point_text(v) + (d < 0.0 ? " is " + brief(-d) + " m beyond" : " is " + brief(d) + " m from") +
+                          " the nearest wall";
+        // The body's wall particles and the tank's would stand on one another. A solid that
+        // rests on the tank (a submerged breakwater on the floor, a step) is a wall.
+        if (bc.model == "fixed") why += "; a fixed body that rests on a wall is drawn into the walls' polyline instead";
+        throw loaded.error_at(key + ".position", why);
+      }
       lo = lo.cwiseMin(v);
       hi = hi.cwiseMax(v);
     }

@@ -62,6 +62,15 @@ TEST(SceneChecks, BodyCrossingAWallIsRefused) {
                    "     position: [0.05, 0.3]}\n",
       "bodies.0.position", 12, "within dx/2 of a wall"));
 }
+TEST(SceneChecks, AFixedBodyOnTheFloorIsRefusedWithTheWayToDrawIt) {
+  // A submerged breakwater standing on the floor: its bottom wall particles would stand on
+  // the floor's. The message says where, by how much, and that such a solid is a wall.
+  TempDir dir;
+  EXPECT_TRUE(scene_refused(
+      dir, kTank + "  - {name: sill, shape: {box: {width: 0.1, height: 0.12}}, density: 1000,\n"
+                   "     position: [0.5, 0.06], model: fixed}\n",
+      "bodies.0.position", 12, "is 0 m from the nearest wall; a fixed body that rests on a wall is drawn into the walls' polyline"));
+}
 TEST(SceneChecks, OverlappingBodiesAreRefusedNamingBoth) {
   TempDir dir;
   EXPECT_TRUE(scene_refused(
