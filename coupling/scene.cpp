@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <numbers>
 #include <optional>
 #include <sstream>
@@ -42,6 +43,18 @@ bool outlines_overlap(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
       if (d1 * d2 < 0 && d3 * d4 < 0) return true;
     }
   return false;
+}
+
+/// Closest approach of two outlines that do not overlap, and the vertex of either where it
+/// is reached: for two disjoint polygons the nearest points include a vertex of one of them.
+std::pair<double, Vec2> outline_gap(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
+  std::pair<double, Vec2> gap{std::numeric_limits<double>::infinity(), Vec2::Zero()};
+  const auto closer = [&gap](const Vec2& p, const std::vector<Vec2>& other) {
+    if (const double d = std::abs(signed_distance(p, other, true)); d < gap.first) gap = {d, p};
+  };
+  for (const Vec2& p : a) closer(p, b);
+  for (const Vec2& p : b) closer(p, a);
+  return gap;
 }
 
 /// A model's std::invalid_argument starts with the key path; the CaseError names it anyway.
@@ -373,6 +386,14 @@ Scene build_scene(const LoadedCase& loaded) {
     for (std::size_t other = 0; other < placed.size(); ++other)
       if (outlines_overlap(world_outline, placed[other]))
         throw loaded.error_at(key + ".position", "body '" + bc.name + "' overlaps body '" + c.bodies[other].name + "'");
+      else if (const auto [gap, at] = outline_gap(world_outline, placed[other]); gap < 0.5 * dx)
+        // The same rule as for walls: closer than dx/2 the two bodies' wall particles stand
+        // on one another, and the slot between them holds no fluid particle.
+        throw loaded.error_at(key + ".position", "body '" + bc.name + "' comes within dx/2 of body '" +
+                                                     c.bodies[other].name + "': " + brief(gap) + " m apart at " +
+                                                     point_text(at) +
+                                                     "; leave a gap of water of a few dx between them (a narrower "
+                                                     "slot stays dry and unresolved), or make them one body");
     placed.push_back(world_outline);
     try {
       add_body_particles(ps, body.outline, body.initial, static_cast<int>(b), dx, layers, behind);

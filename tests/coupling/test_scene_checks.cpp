@@ -1,8 +1,9 @@
 // Bad bodies that only the scene builder can see (issue #3, bad input): a body outside the
-// tank, two bodies overlapping, a motion table that exists but cannot be read as one. Each
+// tank, two bodies overlapping or closer than dx/2, a motion table that exists but cannot be read as one. Each
 // is refused with one CaseError whose what() starts FILE:LINE:COL: KEY.PATH.
 #include <gtest/gtest.h>
 
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -70,6 +71,24 @@ TEST(SceneChecks, AFixedBodyOnTheFloorIsRefusedWithTheWayToDrawIt) {
       dir, kTank + "  - {name: sill, shape: {box: {width: 0.1, height: 0.12}}, density: 1000,\n"
                    "     position: [0.5, 0.06], model: fixed}\n",
       "bodies.0.position", 12, "is 0 m from the nearest wall; a fixed body that rests on a wall is drawn into the walls' polyline"));
+}
+TEST(SceneChecks, BodiesWithinHalfASpacingOfEachOtherAreRefused) {
+  // Two 0.2 m boxes side by side, dx = 0.02: touching, and 0.005 m (dx/4) apart, are
+  // refused at the second body's position, as a body that close to a wall is (their wall
+  // particles would stand on one another); 0.012 m (0.6 dx) is built.
+  const auto pair = [](double gap) {
+    std::ostringstream s;
+    s << kTank << "  - {name: a, shape: {box: {width: 0.2, height: 0.1}}, density: 500, position: [0.4, 0.4]}\n"
+      << "  - {name: b, shape: {box: {width: 0.2, height: 0.1}}, density: 500,\n"
+      << "     position: [" << 0.6 + gap << ", 0.4]}\n";
+    return s.str();
+  };
+  TempDir dir;
+  EXPECT_TRUE(scene_refused(dir, pair(0.0), "bodies.1.position", 13, "body 'b'"));
+  EXPECT_TRUE(scene_refused(dir, pair(0.005), "bodies.1.position", 13,
+                            "body 'b' comes within dx/2 of body 'a': 0.005 m apart at [0.5"));
+  const fs::path file = dir.write("case.yaml", pair(0.012));
+  EXPECT_NO_THROW(build_scene(load_case(file, {})));
 }
 TEST(SceneChecks, OverlappingBodiesAreRefusedNamingBoth) {
   TempDir dir;
