@@ -24,6 +24,9 @@ namespace {
 
 /// Bullet's internal step: small against any fluid step, fixed for determinism (method.md §6).
 constexpr double body_substep = 1.0e-4;
+/// Narrowest gap of water between two bodies, in spacings, that the scene builds without a
+/// warning: 2.5 dx broke a run down, 5 dx (the shipped pontoons) held.
+constexpr int slot_warning_spacings = 4;
 
 std::string format_count(const char* what, std::size_t n) {
   std::ostringstream s;
@@ -383,10 +386,12 @@ Scene build_scene(const LoadedCase& loaded) {
       lo = lo.cwiseMin(v);
       hi = hi.cwiseMax(v);
     }
-    for (std::size_t other = 0; other < placed.size(); ++other)
+    for (std::size_t other = 0; other < placed.size(); ++other) {
+      const std::string pair = "body '" + bc.name + "' and body '" + c.bodies[other].name + "'";
       if (outlines_overlap(world_outline, placed[other]))
         throw loaded.error_at(key + ".position", "body '" + bc.name + "' overlaps body '" + c.bodies[other].name + "'");
-      else if (const auto [gap, at] = outline_gap(world_outline, placed[other]); gap < 0.5 * dx)
+      const auto [gap, at] = outline_gap(world_outline, placed[other]);
+      if (gap < 0.5 * dx)
         // The same rule as for walls: closer than dx/2 the two bodies' wall particles stand
         // on one another, and the slot between them holds no fluid particle.
         throw loaded.error_at(key + ".position", "body '" + bc.name + "' comes within dx/2 of body '" +
@@ -394,6 +399,16 @@ Scene build_scene(const LoadedCase& loaded) {
                                                      point_text(at) +
                                                      "; leave a gap of water of a few dx between them (a narrower "
                                                      "slot stays dry and unresolved), or make them one body");
+      // Said, not refused: the gap may stay dry. A slot of water this narrow holds one to
+      // three particle columns, none with a full kernel support; a 2.5 dx slot broke a run
+      // down before any wave reached it (docs/validation.md, "Cases a new user writes").
+      if (gap < slot_warning_spacings * dx)
+        scene.warnings.push_back(key + ".position: " + pair + " are " + brief(gap) + " m = " + brief(gap / dx) +
+                                 " dx apart at " + point_text(at) + "; a slot of water narrower than " +
+                                 std::to_string(slot_warning_spacings) +
+                                 " dx between two bodies is poorly resolved and has broken runs down: widen the gap or "
+                                 "refine dx");
+    }
     placed.push_back(world_outline);
     try {
       add_body_particles(ps, body.outline, body.initial, static_cast<int>(b), dx, layers, behind);

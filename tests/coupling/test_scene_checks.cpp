@@ -75,7 +75,7 @@ TEST(SceneChecks, AFixedBodyOnTheFloorIsRefusedWithTheWayToDrawIt) {
 TEST(SceneChecks, BodiesWithinHalfASpacingOfEachOtherAreRefused) {
   // Two 0.2 m boxes side by side, dx = 0.02: touching, and 0.005 m (dx/4) apart, are
   // refused at the second body's position, as a body that close to a wall is (their wall
-  // particles would stand on one another); 0.012 m (0.6 dx) is built.
+  // particles would stand on one another).
   const auto pair = [](double gap) {
     std::ostringstream s;
     s << kTank << "  - {name: a, shape: {box: {width: 0.2, height: 0.1}}, density: 500, position: [0.4, 0.4]}\n"
@@ -87,8 +87,20 @@ TEST(SceneChecks, BodiesWithinHalfASpacingOfEachOtherAreRefused) {
   EXPECT_TRUE(scene_refused(dir, pair(0.0), "bodies.1.position", 13, "body 'b'"));
   EXPECT_TRUE(scene_refused(dir, pair(0.005), "bodies.1.position", 13,
                             "body 'b' comes within dx/2 of body 'a': 0.005 m apart at [0.5"));
-  const fs::path file = dir.write("case.yaml", pair(0.012));
-  EXPECT_NO_THROW(build_scene(load_case(file, {})));
+  // Built, but a slot of water narrower than 4 dx is said to be poorly resolved (a 2.5 dx
+  // slot broke a run down, docs/validation.md): 0.6 dx and 2.5 dx warned, 4 dx not.
+  const auto slot_warnings = [&](double gap) {
+    std::vector<std::string> found;
+    for (const std::string& w : build_scene(load_case(dir.write("case.yaml", pair(gap)), {})).warnings)
+      if (w.rfind("bodies.1.position: body 'b' and body 'a' are", 0) == 0) found.push_back(w);
+    return found;
+  };
+  EXPECT_EQ(slot_warnings(0.012).size(), 1u);
+  const std::vector<std::string> w = slot_warnings(0.05);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_NE(w[0].find("0.05 m = 2.5 dx apart at [0.55, 0.35]"), std::string::npos) << w[0];
+  EXPECT_NE(w[0].find("narrower than 4 dx"), std::string::npos) << w[0];
+  EXPECT_TRUE(slot_warnings(0.08).empty());
 }
 TEST(SceneChecks, OverlappingBodiesAreRefusedNamingBoth) {
   TempDir dir;
