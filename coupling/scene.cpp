@@ -374,7 +374,7 @@ Scene build_scene(const LoadedCase& loaded) {
     body.initial.angular_velocity = bc.angular_velocity;
     const auto world_outline = place_outline(body.outline, bc.position, bc.angle);
     for (const Vec2& v : world_outline) {
-      if (const double d = c.walls.empty() ? 1e300 : wall_distance(v); d < 0.5 * dx) {
+      if (const double d = c.walls.empty() ? std::numeric_limits<double>::infinity() : wall_distance(v); d < 0.5 * dx) {
         std::string why = "body '" + bc.name + "' lies outside the tank or within dx/2 of a wall: its outline at " +
                           point_text(v) + (d < 0.0 ? " is " + brief(-d) + " m beyond" : " is " + brief(d) + " m from") +
                           " the nearest wall";
@@ -387,7 +387,6 @@ Scene build_scene(const LoadedCase& loaded) {
       hi = hi.cwiseMax(v);
     }
     for (std::size_t other = 0; other < placed.size(); ++other) {
-      const std::string pair = "body '" + bc.name + "' and body '" + c.bodies[other].name + "'";
       if (outlines_overlap(world_outline, placed[other]))
         throw loaded.error_at(key + ".position", "body '" + bc.name + "' overlaps body '" + c.bodies[other].name + "'");
       const auto [gap, at] = outline_gap(world_outline, placed[other]);
@@ -403,7 +402,8 @@ Scene build_scene(const LoadedCase& loaded) {
       // three particle columns, none with a full kernel support; a 2.5 dx slot broke a run
       // down before any wave reached it (docs/validation.md, "Cases a new user writes").
       if (gap < slot_warning_spacings * dx)
-        scene.warnings.push_back(key + ".position: " + pair + " are " + brief(gap) + " m = " + brief(gap / dx) +
+        scene.warnings.push_back(key + ".position: body '" + bc.name + "' and body '" + c.bodies[other].name +
+                                 "' are " + brief(gap) + " m = " + brief(gap / dx) +
                                  " dx apart at " + point_text(at) + "; a slot of water narrower than " +
                                  std::to_string(slot_warning_spacings) +
                                  " dx between two bodies is poorly resolved and has broken runs down: widen the gap or "
