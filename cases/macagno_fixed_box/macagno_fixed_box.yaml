@@ -48,5 +48,6 @@ gauges:
 output:
   gauge_interval: 0.01
   fields: [velocity, pressure]
-# Measured (docs/validation.md, 1 thread): T = 1.2 s K_t 0.686, K_R 0.685 (linear potential
-# theory 0.694, 0.720; Macagno 0.878); T = 1.0 s K_t 0.490, K_R 0.849 (0.500, 0.866; 0.747).
+# Measured (docs/validation.md, 1 thread, session 19): T = 1.2 s K_t 0.673, K_R 0.658 (linear
+# potential theory 0.694, 0.720; Macagno 0.878); T = 1.0 s K_t 0.491, K_R 0.857 (0.500, 0.866;
+# 0.747). Session 10's code gave 0.686, 0.685 at 1.2 s; validation.md says what moved them.

@@ -54,5 +54,5 @@ coupling: {scheme: implicit, relaxation: added_mass}
 output:
   gauge_interval: 0.01
   fields: [velocity, pressure]
-# Measured (docs/validation.md, 1 thread, 1 610 s): K_t 0.874, K_R 0.070, K_t^2 + K_R^2 0.769;
-# hinges hold to 7e-9 m.
+# Measured (docs/validation.md, session 19, 2 threads, 795 s): K_t 0.832, K_R 0.060,
+# K_t^2 + K_R^2 0.695 (session 10: 0.874, 0.070, 0.769); hinges hold to 7e-9 m.
