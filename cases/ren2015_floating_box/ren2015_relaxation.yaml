@@ -41,4 +41,5 @@ output:
 # piston case's dx = 0.02 step-sequence sensitivity); 448 s against 519 s. At dx = 0.01
 # (session 15) it runs its 9 s: heave -1.7 % and roll -1.6 % off the piston case over the
 # same four periods, 5 325 s against 6 162 s; the heave fades in the last period (-21 %),
-# the box 0.7 m from the absorber.
+# the box 0.7 m from the absorber. Session 19, current code, 2 threads: blow-up at 5.86 s
+# (roll -17 deg, the deck corner at the water line, as in session 11); not met.
