@@ -374,7 +374,7 @@ Scene build_scene(const LoadedCase& loaded) {
     body.initial.angular_velocity = bc.angular_velocity;
     const auto world_outline = place_outline(body.outline, bc.position, bc.angle);
     for (const Vec2& v : world_outline) {
-      if (const double d = c.walls.empty() ? std::numeric_limits<double>::infinity() : wall_distance(v); d < 0.5 * dx) {
+      if (const double d = wall_distance(v); d < 0.5 * dx) {  // 1e300 without walls
         std::string why = "body '" + bc.name + "' lies outside the tank or within dx/2 of a wall: its outline at " +
                           point_text(v) + (d < 0.0 ? " is " + brief(-d) + " m beyond" : " is " + brief(d) + " m from") +
                           " the nearest wall";
