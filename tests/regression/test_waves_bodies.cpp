@@ -68,7 +68,8 @@ TEST(RenFloatingBox, HeaveAndRollHalfRangesMatchTheExperimentAndTheBoxDriftsWith
   // from t0 = 4.0 s, when the ramped train (ramp 1.2 s) has passed the box, x/c_g + ramp + T
   // with x = 1.8 m from the paddle and c_g = 1.121 m/s (linear, kd = 1.298), to the end; the
   // experiment's five windows tile its record (1.81-8.88 s). Measured (1 thread, the same
-  // case): heave −2.6 %, roll −14.3 %, drift 0.144 m per period. What this holds is the
+  // case, session 10): heave −2.6 %, roll −14.3 %, drift 0.144 m per period; this test on
+  // the session-18 code, 2 threads: −5.3 %, −12.3 %, 0.161 m. What this holds is the
   // issue's 10 mm figure, not a converged one: at 10 mm the fluid leaves the hull at the
   // water line and slams back, which raises the roll; at 5 mm it keeps the contact and the
   // roll is −34 % (docs/validation.md, Session 18).
