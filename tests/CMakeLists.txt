@@ -43,6 +43,10 @@ if(ISPHBS_PYTHON3)
   add_test(NAME incident_wave_split
            COMMAND ${ISPHBS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_incident_wave.py)
   set_tests_properties(incident_wave_split PROPERTIES LABELS unit TIMEOUT 120)
+  # Two runs of the Ren box compared window by window (analyse_motion.py --against; numpy, yaml).
+  add_test(NAME compare_box_motion
+           COMMAND ${ISPHBS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_compare_motion.py)
+  set_tests_properties(compare_box_motion PROPERTIES LABELS unit TIMEOUT 120)
 endif()
 
 if(ISPHBS_BUILD_BENCHMARKS)

@@ -2,6 +2,7 @@
 """Motions of the Ren et al. (2015) floating box against the experiment (issue #4).
 
 usage: analyse_motion.py RUN_DIR [--reference CSV] [--t-min S] [--json FILE]
+       analyse_motion.py RUN_DIR --against OTHER_RUN_DIR [--same-times] [--json FILE]
 
 Reads RUN_DIR/bodies.csv (body `box`) and the measured motions
 (cases/ren2015_floating_box/reference/ren2015_floating_box_motion.csv: time, surge, heave,
@@ -18,6 +19,14 @@ The run's windows start at --t-min (default: when the ramped wave train has pass
 box, x_box / c_g + ramp + T, x_box measured from the paddle or from the inner edge of a
 relaxation inlet) and tile the run to its end; the
 experiment's tile its record. Prints a table and, with --json, writes the figures.
+
+With --against, the run is compared with another run of the box instead (issue #4: the
+relaxation-zone variant must give the piston case's heave and roll half-ranges within 5 %).
+Each run's windows start at its own default t_min, so window i of both is the i-th period
+after the ramped train passed that run's box (the variant's box stands 0.6 m past its inlet,
+the piston case's 1.8 m past its paddle: the same absolute time is not the same state of the
+box); --same-times puts both on the other run's windows instead. The windows compared are
+those both runs have; the figure is the ratio of the mean half-ranges, per window and over all.
 """
 import argparse
 import csv
@@ -64,6 +73,8 @@ def motion_figures(t, surge, heave, roll_deg, t0, period):
     drift = np.diff(s_mean)
     return {
         'windows': int(len(h_half)),
+        'heave_half_ranges_m': [float(v) for v in h_half],
+        'roll_half_ranges_deg': [float(v) for v in r_half],
         'heave_half_range_m': float(h_half.mean()) if len(h_half) else float('nan'),
         'heave_half_range_span_m': [float(h_half.min()), float(h_half.max())] if len(h_half) else [],
         'roll_half_range_deg': float(r_half.mean()) if len(r_half) else float('nan'),
@@ -73,27 +84,58 @@ def motion_figures(t, surge, heave, roll_deg, t0, period):
     }
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument('run')
-    ap.add_argument('--reference', default=os.path.join(HERE, 'reference',
-                                                        'ren2015_floating_box_motion.csv'))
-    ap.add_argument('--t-min', type=float)
-    ap.add_argument('--json')
-    a = ap.parse_args()
-
-    case = yaml.safe_load(open(os.path.join(a.run, 'case.yaml')))
+def box_run(run_dir, t_min=None):
+    """The box's motion in a run directory: its case's wave period, the first window's start
+    (t_min, or the default of the module docstring) and bodies.csv's columns for `box`."""
+    case = yaml.safe_load(open(os.path.join(run_dir, 'case.yaml')))
     flume = Flume(case)  # the maker's wave; distances from the paddle or the inlet's inner edge
-    period = flume.T
     body = next(b for b in case['bodies'] if b['name'] == 'box')
     x_box = float(body['position'][0]) - flume.x_maker
-    t0 = a.t_min if a.t_min is not None else x_box / flume.cg + flume.ramp + period
-
-    run = read_columns(os.path.join(a.run, 'bodies.csv'), keep=lambda r: r['body'] == 'box')
-    if run['time'][-1] < t0 + 2 * period:
-        sys.exit(f"analyse_motion: the run ends at t = {run['time'][-1]:.3f} s, fewer than two "
+    t0 = t_min if t_min is not None else x_box / flume.cg + flume.ramp + flume.T
+    run = read_columns(os.path.join(run_dir, 'bodies.csv'), keep=lambda r: r['body'] == 'box')
+    if run['time'][-1] < t0 + 2 * flume.T:
+        sys.exit(f"analyse_motion: {run_dir} ends at t = {run['time'][-1]:.3f} s, fewer than two "
                  f"periods after t_min = {t0:.3f} s")
-    sim = motion_figures(run['time'], run['x'], run['y'], np.degrees(run['angle']), t0, period)
+    return flume.T, t0, run
+
+
+def run_motion(run, t0, period):
+    return motion_figures(run['time'], run['x'], run['y'], np.degrees(run['angle']), t0, period)
+
+
+def compare_runs(a):
+    """--against: the run's per-window half-ranges against another run's (module docstring)."""
+    period, t0, run = box_run(a.run, a.t_min)
+    period_o, t0_o, other = box_run(a.against)
+    if abs(period - period_o) > 1e-12:
+        sys.exit(f"analyse_motion: the runs' wave periods differ ({period} and {period_o} s)")
+    if a.same_times:
+        t0 = t0_o
+    sim, ref = run_motion(run, t0, period), run_motion(other, t0_o, period)
+    n = min(sim['windows'], ref['windows'])
+    rows = []
+    for key in ('heave_half_ranges_m', 'roll_half_ranges_deg'):
+        mine, theirs = np.array(sim[key][:n]), np.array(ref[key][:n])
+        rows.append((mine, theirs, mine / theirs - 1, mine.mean() / theirs.mean() - 1))
+    (h, h_o, dh, err_h), (r, r_o, dr, err_r) = rows
+    out = {'t_min': t0, 't_min_against': t0_o, 'windows': n, 'run': sim, 'against': ref,
+           'heave_error': float(err_h), 'roll_error': float(err_r),
+           'heave_error_per_window': [float(v) for v in dh],
+           'roll_error_per_window': [float(v) for v in dr],
+           'heave_within_5_percent': bool(abs(err_h) <= 0.05),
+           'roll_within_5_percent': bool(abs(err_r) <= 0.05)}
+    print(f"{n} windows of T = {period} s: from t = {t0:.2f} s in {a.run}, from {t0_o:.2f} s in {a.against}")
+    print(f"{'window':>6s}{'heave (m)':>10s}{'against':>9s}{'error':>8s}{'roll (deg)':>12s}{'against':>9s}{'error':>8s}")
+    for i in range(n):
+        print(f"{i + 1:6d}{h[i]:10.4f}{h_o[i]:9.4f}{100 * dh[i]:7.1f}%{r[i]:12.2f}{r_o[i]:9.2f}{100 * dr[i]:7.1f}%")
+    print(f"{'mean':>6s}{h.mean():10.4f}{h_o.mean():9.4f}{100 * err_h:7.1f}%{r.mean():12.2f}{r_o.mean():9.2f}"
+          f"{100 * err_r:7.1f}%  (target 5 %)")
+    return out
+
+
+def compare_experiment(a):
+    period, t0, run = box_run(a.run, a.t_min)
+    sim = run_motion(run, t0, period)
     ref_d = read_columns(a.reference)
     ref = motion_figures(ref_d['time'], ref_d['surge'], ref_d['heave'], ref_d['roll_deg'],
                          ref_d['time'][0], period)
@@ -115,6 +157,23 @@ def main():
     print(f"{'roll mean (deg)':28s}{sim['roll_mean_deg']:12.2f}{ref['roll_mean_deg']:12.2f}")
     print(f"{'surge drift (m/period)':28s}{sim['surge_drift_m_per_period']:12.4f}"
           f"{ref['surge_drift_m_per_period']:12.4f}")
+    return out
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument('run')
+    ap.add_argument('--reference', default=os.path.join(HERE, 'reference',
+                                                        'ren2015_floating_box_motion.csv'))
+    ap.add_argument('--t-min', type=float)
+    ap.add_argument('--against', help='another run of the box to compare with instead of the experiment')
+    ap.add_argument('--same-times', action='store_true',
+                    help="with --against: this run's windows are the other run's")
+    ap.add_argument('--json')
+    a = ap.parse_args()
+    if a.same_times and not a.against:
+        ap.error('--same-times needs --against')
+    out = compare_runs(a) if a.against else compare_experiment(a)
     if a.json:
         with open(a.json, 'w') as f:
             json.dump(out, f, indent=1)
