@@ -43,3 +43,6 @@ output:
 # from the numerical viscosity holds the roll down; --set fluid.body_viscosity=1e-6 gives
 # +14.4 % over the two periods from 4.01 s (-3.7 % as shipped). At dx = 0.005 it does not
 # restore the roll, which stays about 35 % low.
+# Session 21: --set time.dt_max=0.98e-3 (every step 3.8 % shorter) gives roll +14.7 % over the
+# four periods from 4.01 s (up to +20.6 % in one), heave +0.5 %: the roll at dx = 0.01 is not
+# reproducible to better than about 15 % under such a change (docs/validation.md).

@@ -49,3 +49,7 @@ output:
 # the piston run over its four periods (-5.8 % and -2.2 % off the experiment): roll not met.
 # Its incident wave is 8 % above the piston's; with height 0.0926 to match it: heave +1.6 %,
 # roll -21.6 % off the piston run. The roll is that sensitive; validation.md has the table.
+# Session 21: a step 3.8 % shorter (--set time.dt_max=0.98e-3) moves the roll by -9.9 % here
+# and by +14.7 % in the piston case (heave 1.6 and 0.5 %). Over the four pairings of those
+# runs the heave is within 2.2 % and the roll -9.1 to +15.7 % off the piston; the means of
+# the two runs of each: heave -1.1 %, roll +2.4 % (analyse_motion.py --against --same-times).
