@@ -25,7 +25,8 @@ relaxation-zone variant must give the piston case's heave and roll half-ranges w
 Each run's windows start at its own default t_min, so window i of both is the i-th period
 after the ramped train passed that run's box (the variant's box stands 0.6 m past its inlet,
 the piston case's 1.8 m past its paddle: the same absolute time is not the same state of the
-box); --same-times puts both on the other run's windows instead. The windows compared are
+box; --t-min moves the run's own start); --same-times puts both on the other run's windows
+instead, whatever --t-min says. The windows compared are
 those both runs have; the figure is the ratio of the mean half-ranges, per window and over all.
 """
 import argparse
