@@ -2,7 +2,8 @@
 // `ctest -L regression` (or `ctest --preset long`) runs them and the default test command
 // does not (each takes 15-40 minutes on 2 threads; docs/validation.md has the numbers).
 //  - Ren et al. (2015): the free box in the piston flume against the experiment's heave and
-//    roll half-ranges and its surge drift;
+//    roll half-ranges and its surge drift, and the same box in the shorter flume of the
+//    relaxation-zone variant;
 //  - the moored box in steep waves: runs to its end with lines that never push and a
 //    bounded surge.
 #include <gtest/gtest.h>
@@ -57,39 +58,27 @@ double drift_of(const std::vector<double>& window_means) {
   return mean_of(d);
 }
 
-TEST(RenFloatingBox, HeaveAndRollHalfRangesMatchTheExperimentAndTheBoxDriftsWithTheWaves) {
-  // Issue #4: "Ren 2015 at dx = 10 mm: heave and roll half-ranges within 15 % and 25 % of
-  // the experiment, surge drift in the wave direction" — the case as shipped (dx = 0.01 m,
-  // 9 s; about 35 min on 2 threads). Not at dx = 0.02, although it is 7x cheaper: there the
-  // motion depends on the step sequence beyond these bounds (output every 0.1 s: heave
-  // −6.8 %, roll −17.6 %; every 0.05 s, the shipped interval: −15.1 %, +27.2 %, the two
-  // parting from t ≈ 5 s; docs/validation.md). The experiment's time origin is
-  // not the run's, so phases are not compared: per wave period T = 1.2 s, windows of the run
-  // from t0 = 4.0 s, when the ramped train (ramp 1.2 s) has passed the box, x/c_g + ramp + T
-  // with x = 1.8 m from the paddle and c_g = 1.121 m/s (linear, kd = 1.298), to the end; the
-  // experiment's five windows tile its record (1.81-8.88 s). Measured (1 thread, the same
-  // case, session 10): heave −2.6 %, roll −14.3 %, drift 0.144 m per period; this test on
-  // the session-18 code, 2 threads: −5.3 %, −12.3 %, 0.161 m. What this holds is the
-  // issue's 10 mm figure, not a converged one: at 10 mm the fluid leaves the hull at the
-  // water line and slams back, which raises the roll; at 5 mm it keeps the contact and the
-  // roll is −34 % (docs/validation.md, Session 18).
-  const json s = run_case("cases/ren2015_floating_box/ren2015_floating_box.yaml", "ren2015_dx10", "--threads 2");
-  ASSERT_FALSE(s.is_discarded());
-  ASSERT_EQ(s["status"], "ok");
-  const BodySeries run = read_body_series(run_dir("ren2015_dx10") / "bodies.csv", "box");
+/// The issue's bounds for the Ren box against the experiment, from a run's bodies.csv: per
+/// wave period T = 1.2 s, the run's windows from t0 to its end (at least `windows` of them)
+/// against the experiment's five, which tile its record (1.81-8.88 s; its time origin is not
+/// the run's, so phases are not compared): heave half-range within 15 %, roll within 25 %,
+/// surge drift in +x, and every motion and load finite. Prints the figures under `label`.
+void expect_ren_experiments_motions(const std::string& run_name, double t0, std::size_t windows, const char* label,
+                                    double wall_time) {
+  const BodySeries run = read_body_series(run_dir(run_name) / "bodies.csv", "box");
   const BodySeries exp = read_body_series(
       fs::path(ISPHBS_SOURCE_DIR) / "cases/ren2015_floating_box/reference/ren2015_floating_box_motion.csv", "");
   ASSERT_GT(exp.rows(), 100u);
-  constexpr double kPeriod = 1.2, kT0 = 4.0, kDegree = 180.0 / 3.141592653589793;
+  constexpr double kPeriod = 1.2, kDegree = 180.0 / 3.141592653589793;
   std::vector<double> roll_deg;
   for (double a : run["angle"]) roll_deg.push_back(a * kDegree);
-  const PerPeriod heave = per_period(run["time"], run["y"], kT0, kPeriod);
-  const PerPeriod roll = per_period(run["time"], roll_deg, kT0, kPeriod);
-  const PerPeriod surge = per_period(run["time"], run["x"], kT0, kPeriod);
+  const PerPeriod heave = per_period(run["time"], run["y"], t0, kPeriod);
+  const PerPeriod roll = per_period(run["time"], roll_deg, t0, kPeriod);
+  const PerPeriod surge = per_period(run["time"], run["x"], t0, kPeriod);
   const double t_exp = exp["time"].front();
   const PerPeriod heave_exp = per_period(exp["time"], exp["heave"], t_exp, kPeriod);
   const PerPeriod roll_exp = per_period(exp["time"], exp["roll_deg"], t_exp, kPeriod);
-  ASSERT_GE(heave.half_range.size(), 4u) << "the run must cover four periods after t0";
+  ASSERT_GE(heave.half_range.size(), windows) << "the run must cover " << windows << " periods after t0 = " << t0;
   ASSERT_EQ(heave_exp.half_range.size(), 5u);
   const double h = mean_of(heave.half_range), h_exp = mean_of(heave_exp.half_range);
   const double r = mean_of(roll.half_range), r_exp = mean_of(roll_exp.half_range);
@@ -99,10 +88,52 @@ TEST(RenFloatingBox, HeaveAndRollHalfRangesMatchTheExperimentAndTheBoxDriftsWith
   EXPECT_GT(drift, 0.0) << "the box must drift in the wave direction (+x)";
   for (const char* c : {"x", "y", "angle", "fx", "fy", "mz"})
     for (double v : run[c]) ASSERT_TRUE(std::isfinite(v)) << c;
-  std::printf("Ren 2015, dx = 0.01: heave half-range %.4f m (experiment %.4f, %+.1f %%), roll %.2f deg (%.2f, %+.1f %%), "
+  std::printf("%s: heave half-range %.4f m (experiment %.4f, %+.1f %%), roll %.2f deg (%.2f, %+.1f %%), "
               "surge drift %.4f m per period; wall time %.1f s\n",
-              h, h_exp, 100.0 * (h / h_exp - 1.0), r, r_exp, 100.0 * (r / r_exp - 1.0), drift,
-              s.value("wall_time_s", 0.0));
+              label, h, h_exp, 100.0 * (h / h_exp - 1.0), r, r_exp, 100.0 * (r / r_exp - 1.0), drift, wall_time);
+}
+
+TEST(RenFloatingBox, HeaveAndRollHalfRangesMatchTheExperimentAndTheBoxDriftsWithTheWaves) {
+  // Issue #4: "Ren 2015 at dx = 10 mm: heave and roll half-ranges within 15 % and 25 % of
+  // the experiment, surge drift in the wave direction" — the case as shipped (dx = 0.01 m,
+  // 9 s; about 35 min on 2 threads). Not at dx = 0.02, although it is 7x cheaper: there the
+  // motion depends on the step sequence beyond these bounds (output every 0.1 s: heave
+  // −6.8 %, roll −17.6 %; every 0.05 s, the shipped interval: −15.1 %, +27.2 %, the two
+  // parting from t ≈ 5 s; docs/validation.md). The run's windows start at t0 = 4.0 s, when
+  // the ramped train (ramp 1.2 s) has passed the box, x/c_g + ramp + T with x = 1.8 m from
+  // the paddle and c_g = 1.121 m/s (linear, kd = 1.298). Measured (1 thread, the same
+  // case, session 10): heave −2.6 %, roll −14.3 %, drift 0.144 m per period; this test on
+  // the session-18 code, 2 threads: −5.3 %, −12.3 %, 0.161 m. What this holds is the
+  // issue's 10 mm figure, not a converged one: at 10 mm the fluid leaves the hull at the
+  // water line and slams back, which raises the roll; at 5 mm it keeps the contact and the
+  // roll is −34 % (docs/validation.md, Session 18).
+  const json s = run_case("cases/ren2015_floating_box/ren2015_floating_box.yaml", "ren2015_dx10", "--threads 2");
+  ASSERT_FALSE(s.is_discarded());
+  ASSERT_EQ(s["status"], "ok");
+  expect_ren_experiments_motions("ren2015_dx10", 4.0, 4, "Ren 2015, dx = 0.01", s.value("wall_time_s", 0.0));
+}
+
+TEST(RenRelaxationVariant, RunsItsNineSecondsAndKeepsTheExperimentsHeaveAndRoll) {
+  // Issue #4: "a relaxation-zone variant on a shorter domain giving the same motions within
+  // 5 % at lower cost" — cases/ren2015_floating_box/ren2015_relaxation.yaml as shipped
+  // (dx = 0.01 m, 6.54 m of flume, 9 s; about 34 min on 2 threads). Before the blend faded
+  // out at the inlet's outer end (method.md eq. 39b) this run blew up at 5.86 s from the
+  // jump there; it must now run to its end. The 5 % against the piston case is not asserted
+  // here: a step 3.8 % shorter moves the roll of either case alone by 10-15 % at this dx,
+  // so one pair of runs cannot show it (docs/validation.md, Ren et al., session 21; the
+  // heave came within 2.2 % in all four pairings). What is held is what the piston case's
+  // test holds, the issue's bounds against the experiment: heave within 15 %, roll within
+  // 25 %, drift in the wave direction, over the windows from t0 = 2.94 s (x = 0.6 m from
+  // the inlet's inner edge: x/c_g + ramp + T, as analyse_motion.py). Measured: heave
+  // −5.8 %, roll −2.2 %, drift 0.145 m per period (as shipped, 1 and 2 threads alike);
+  // with time.dt_max 0.98 ms −4.7 %, −11.0 %, 0.129 m.
+  const json s = run_case("cases/ren2015_floating_box/ren2015_relaxation.yaml", "ren2015_relaxation_dx10",
+                          "--threads 2");
+  ASSERT_FALSE(s.is_discarded());
+  ASSERT_EQ(s["status"], "ok");
+  ASSERT_NEAR(s.value("simulated_time", 0.0), 9.0, 1e-9);
+  expect_ren_experiments_motions("ren2015_relaxation_dx10", 2.94, 5, "Ren 2015 relaxation variant, dx = 0.01",
+                                 s.value("wall_time_s", 0.0));
 }
 
 TEST(MooredBoxInSteepWaves, RunsToTheEndWithLinesThatPullWhenTautAndNeverPushWhenSlack) {
